@@ -25,6 +25,21 @@ The data sets live in ``biodyn_ctrl/data/measured/``, in one of two forms:
         - {quantity: resonance frequency, value: 2, unit: Hz, stated: "the words of the source"}
       notes: free text
 
+* **a transfer function**, ``<name>.yaml`` with ``kind: transfer_function``, where the source
+  gives the curve as a rational function (ISO 5982:2001, Annex C): the same keys as a summary
+  (its summary holds the numbers the source states the function reproduces) and::
+
+      transfer_function:
+        form: "H(s) = K prod_i (s^2 + a_i s + b_i) / prod_j (s^2 + c_j s + d_j)"
+        variable: "s = j f with f in Hz"
+        gain: 275.0
+        numerator: [[a_1, b_1], ...]
+        denominator: [[c_1, d_1], ...]
+        frequency_range_hz: [0.5, 20.0]
+        stated: "the source's words or code, as read"
+
+  :func:`measured_transfer_function` evaluates it, inside its range only.
+
 Only what a source states is stored; nothing is digitised from a figure or invented.
 :func:`measured_data` lists every data set, :func:`measured_summary` gives a summary's numbers.
 """
@@ -35,10 +50,12 @@ from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from biodyn_ctrl.errors import BiodynError, InputFileError
 from biodyn_ctrl.mapping_files import number, read_mapping
+from biodyn_ctrl.validation import frequencies_hz
 
 __all__ = [
     "MEASURED_DIR",
@@ -49,6 +66,9 @@ __all__ = [
     "measured_path",
     "read_summary",
     "curve_header",
+    "TransferFunctionData",
+    "measured_transfer_function",
+    "YAML_KINDS",
 ]
 
 #: Where the data sets live, relative to the package.
@@ -73,7 +93,10 @@ MEASURED_COLUMNS = (
 
 _TEXT_KEYS = ("name", "kind", "quantity", "unit", "posture", "direction", "subjects", "excitation", "source")
 _OPTIONAL_TEXT = ("normalisation", "notes")
-_KEYS = {FORMAT_KEY, *_TEXT_KEYS, *_OPTIONAL_TEXT, "read_at", "summary"}
+_KEYS = {FORMAT_KEY, *_TEXT_KEYS, *_OPTIONAL_TEXT, "read_at", "summary", "transfer_function"}
+#: The kinds a ``.yaml`` data set may be: summary numbers, or a transfer function the source gives.
+YAML_KINDS = ("summary", "transfer_function")
+_TF_KEYS = {"form", "variable", "gain", "numerator", "denominator", "frequency_range_hz", "stated"}
 _HEADER_KEYS = {
     "source": "source",
     "subjects": "subjects",
@@ -117,8 +140,17 @@ def read_summary(path) -> dict:
             raise InputFileError(path, key, data[key], "must be text")
     if data["name"] != path.stem:
         raise InputFileError(path, "name", data["name"], f"must be the file's name, {path.stem!r}")
-    if data["kind"] != "summary":
-        raise InputFileError(path, "kind", data["kind"], "a .yaml data set holds summary numbers: 'kind: summary'")
+    if data["kind"] not in YAML_KINDS:
+        raise InputFileError(path, "kind", data["kind"], f"a .yaml data set is one of {list(YAML_KINDS)}")
+    if (data["kind"] == "transfer_function") != ("transfer_function" in data):
+        raise InputFileError(
+            path,
+            "transfer_function",
+            data.get("transfer_function"),
+            "a 'kind: transfer_function' data set, and only one, holds a transfer_function mapping",
+        )
+    if "transfer_function" in data:
+        data = {**data, "transfer_function": _transfer_function(path, data["transfer_function"])}
     read_at = data.get("read_at")
     if not isinstance(read_at, list) or not read_at or not all(isinstance(a, str) and a for a in read_at):
         raise InputFileError(path, "read_at", read_at, "must list where the numbers were read")
@@ -135,6 +167,108 @@ def read_summary(path) -> dict:
                 raise InputFileError(path, f"{where}.{key}", entry[key], "must be text")
         checked.append({**entry, "value": number(path, f"{where}.value", entry["value"], entry["unit"])})
     return {**data, "summary": checked}
+
+
+def _factors(path, field, value) -> np.ndarray:
+    if not isinstance(value, list) or not value or not all(isinstance(row, list) and len(row) == 2 for row in value):
+        raise InputFileError(path, field, value, "must list pairs [a, b] of the factors s^2 + a s + b")
+    return np.array(
+        [[number(path, f"{field}[{i}][{j}]", x, "") for j, x in enumerate(row)] for i, row in enumerate(value)]
+    )
+
+
+def _transfer_function(path, block) -> dict:
+    """The ``transfer_function`` mapping checked: its keys, the variable, the factors, the range."""
+    if not isinstance(block, dict) or set(block) != _TF_KEYS:
+        raise InputFileError(path, "transfer_function", block, f"must be a mapping of exactly {sorted(_TF_KEYS)}")
+    if "s = j f" not in str(block["variable"]) or "Hz" not in str(block["variable"]):
+        raise InputFileError(
+            path, "transfer_function.variable", block["variable"], "must state the variable: 's = j f with f in Hz'"
+        )
+    band = block["frequency_range_hz"]
+    if not isinstance(band, list) or len(band) != 2:
+        raise InputFileError(path, "transfer_function.frequency_range_hz", band, "must be [low, high] in Hz")
+    low, high = (number(path, f"transfer_function.frequency_range_hz[{i}]", v, "Hz") for i, v in enumerate(band))
+    if not 0.0 <= low < high:
+        raise InputFileError(path, "transfer_function.frequency_range_hz", band, "must be two increasing frequencies")
+    for key in ("form", "stated"):
+        if not isinstance(block[key], str) or not block[key].strip():
+            raise InputFileError(path, f"transfer_function.{key}", block[key], "must be text")
+    return {
+        **block,
+        "gain": number(path, "transfer_function.gain", block["gain"], ""),
+        "numerator": _factors(path, "transfer_function.numerator", block["numerator"]),
+        "denominator": _factors(path, "transfer_function.denominator", block["denominator"]),
+        "frequency_range_hz": (low, high),
+    }
+
+
+class TransferFunctionData:
+    """A measured response the source gives as a rational function of ``s = j f`` (f in Hz).
+
+    ``H(s) = K Π(s² + a_i s + b_i) / Π(s² + c_j s + d_j)``; complex values in the phase
+    convention of the package (a lag is a negative phase).
+
+    Attributes
+    ----------
+    name : str
+    gain : float
+    numerator, denominator : numpy.ndarray
+        ``(m, 2)`` rows ``(a, b)`` of the quadratic factors.
+    frequency_range_hz : tuple of float
+        Where the source defines it.
+    data : dict
+        The whole data set (source, read_at, summary …).
+    """
+
+    def __init__(self, data: dict):
+        block = data["transfer_function"]
+        self.name, self.data = data["name"], data
+        self.gain, self.numerator, self.denominator = block["gain"], block["numerator"], block["denominator"]
+        self.frequency_range_hz = block["frequency_range_hz"]
+
+    def __call__(self, freqs_hz) -> np.ndarray:
+        """The complex value at each frequency (Hz) inside :attr:`frequency_range_hz`.
+
+        Raises
+        ------
+        BiodynError
+            For a frequency outside the range the source defines the function on.
+        """
+        freqs = frequencies_hz("freqs_hz", freqs_hz)
+        low, high = self.frequency_range_hz
+        outside = (freqs < low) | (freqs > high)
+        if np.any(outside):
+            raise BiodynError(
+                "freqs_hz", float(freqs[outside][0]), f"outside {low:g}-{high:g} Hz, where {self.name} is defined"
+            )
+        s = 1j * freqs[:, None]
+        top = np.prod(s**2 + self.numerator[:, 0] * s + self.numerator[:, 1], axis=1)
+        bottom = np.prod(s**2 + self.denominator[:, 0] * s + self.denominator[:, 1], axis=1)
+        return self.gain * top / bottom
+
+
+def measured_transfer_function(name: str) -> TransferFunctionData:
+    """A data set given as a transfer function, ready to evaluate (see the module docstring).
+
+    Raises
+    ------
+    BiodynError
+        For an unknown name, or a data set that is not a transfer function.
+
+    Examples
+    --------
+    The ISO 5982:2001 mean seat-to-head transmissibility at 4 and 5 Hz (its Table 3, as the
+    transcriber states it: 1.45 and 1.47):
+
+    >>> h = measured_transfer_function("iso5982_2001_seat_to_head")
+    >>> np.round(np.abs(h([4.0, 5.0])), 4).tolist(), h.frequency_range_hz
+    ([1.4719, 1.4652], (0.5, 20.0))
+    """
+    entry = _entry(name)
+    if entry.get("kind") != "transfer_function":
+        raise BiodynError("name", name, f"is a {entry.get('kind')} data set, not a transfer function")
+    return TransferFunctionData(entry)
 
 
 def curve_header(path) -> dict:
@@ -258,7 +392,7 @@ def measured_summary(name: str) -> pd.DataFrame:
     ([2.0, 6.0, 20.0], 'Hz')
     """
     entry = _entry(name)
-    if entry["kind"] != "summary":
+    if entry["kind"] not in YAML_KINDS:
         raise BiodynError("name", name, f"is a measured curve, not a summary; read {entry['path']}")
     rows = [
         {"quantity": e["quantity"], "value": e["value"], "unit": e["unit"], "as stated": e["stated"]}

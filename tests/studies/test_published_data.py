@@ -32,7 +32,7 @@ CURVES = sorted(DIRECTORY.glob("*.csv"))
 @pytest.mark.parametrize("path", SUMMARIES, ids=[p.stem for p in SUMMARIES])
 def test_summary_files_parse_and_validate(path):
     data = read_summary(path)
-    assert data["name"] == path.stem and data["kind"] == "summary"
+    assert data["name"] == path.stem and data["kind"] in ("summary", "transfer_function")
     assert all(address.startswith(("https://", "http://", "the thesis")) for address in data["read_at"])
     for entry in data["summary"]:
         assert math.isfinite(entry["value"]) and entry["stated"]
@@ -65,8 +65,9 @@ def test_summaries_state_the_numbers_read():
 def test_every_summary_number_is_in_the_words_of_its_source(path):
     """A typo in a value cannot pass: each value, as written, is a whole number in its quoted words."""
     for entry in read_summary(path)["summary"]:
-        number = re.escape(f"{entry['value']:g}")
-        assert re.search(rf"(?<![\d.]){number}(?![\d])", entry["stated"]), (path.name, entry["value"])
+        text = f"{entry['value']:g}"
+        zeros = "0*" if "." in text else ""  # 1.5 is written 1.50 where the source does
+        assert re.search(rf"(?<![\d.]){re.escape(text)}{zeros}(?![\d])", entry["stated"]), (path.name, entry["value"])
 
 
 def test_standing_frequency_bands_read_in_abstracts():
@@ -195,3 +196,46 @@ def test_two_sets_with_one_name_are_refused(tmp_path):
     )
     with pytest.raises(BiodynError, match="share a name"):
         published_data._read_catalogue(tmp_path)
+
+
+# ---------------------------------------------------------------------------- transfer functions
+def test_iso5982_transfer_function_reproduces_its_table_3():
+    """The transcribed Annex C coefficients give 1.45 at 4 Hz and 1.47 at 5 Hz within the stated 0.05,
+    start at 1 (a transmissibility), and are refused outside 0.5-20 Hz, where the standard defines them."""
+    from biodyn_ctrl.studies.published_data import measured_transfer_function
+
+    h = measured_transfer_function("iso5982_2001_seat_to_head")
+    stated = measured_summary("iso5982_2001_seat_to_head").set_index("quantity")["value"]
+    tolerance = stated[[q for q in stated.index if q.startswith("largest deviation")][0]]
+    at = {f: stated[[q for q in stated.index if f"at {f} Hz" in q][0]] for f in (4, 5)}
+    assert tolerance == 0.05 and at == {4: 1.45, 5: 1.47}
+    modulus = np.abs(h([4.0, 5.0]))
+    assert abs(modulus[0] - at[4]) <= tolerance and abs(modulus[1] - at[5]) <= tolerance
+    assert modulus == pytest.approx([1.4719, 1.4652], abs=1e-4)  # by hand from the factors, s = j f in Hz
+    assert abs(h([0.5])[0]) == pytest.approx(1.0, abs=0.005)
+    # a lag that grows through the resonance (4.48 Hz): about -17 deg at 4 Hz, -35 at 5 Hz
+    assert np.degrees(np.angle(h([4.0, 5.0]))) == pytest.approx([-17.29, -34.62], abs=0.01)
+    with pytest.raises(BiodynError, match="0.5-20 Hz"):
+        h([0.2])
+    with pytest.raises(BiodynError, match="not a transfer function"):
+        measured_transfer_function("garg_ross_1976_standing")
+
+
+@pytest.mark.parametrize(
+    "change, field",
+    [
+        (lambda d: d["transfer_function"].update(variable="s = j omega"), "transfer_function.variable"),
+        (lambda d: d["transfer_function"].update(numerator=[[1.0, 2.0, 3.0]]), "transfer_function.numerator"),
+        (lambda d: d["transfer_function"].update(gain="big"), "transfer_function.gain"),
+        (lambda d: d["transfer_function"].update(frequency_range_hz=[20.0, 0.5]), "transfer_function.frequency_range"),
+        (lambda d: d.pop("transfer_function"), "transfer_function"),
+        (lambda d: d.update(kind="curve"), "kind"),
+    ],
+)
+def test_a_broken_transfer_function_file_names_its_field(tmp_path, change, field):
+    data = yaml.safe_load((DIRECTORY / "iso5982_2001_seat_to_head.yaml").read_text(encoding="utf-8"))
+    change(data)
+    path = tmp_path / "iso5982_2001_seat_to_head.yaml"
+    path.write_text(yaml.safe_dump(data), encoding="utf-8")
+    with pytest.raises(InputFileError, match=field):
+        read_summary(path)
