@@ -9,14 +9,23 @@ states the model gives (``metadata["checks"]``), which the tests reproduce by co
 from the model. ``docs/models.md`` says which model is for what, and which published
 models were looked for and left out, and why.
 
-==============  ========  =====  ==========================================================
-name            posture   dofs   what it is
-==============  ========  =====  ==========================================================
-``thesis``      standing  15     the thesis's model as published (Tables 4.4, 4.5, 5.6)
-``standing``    standing  15     the thesis's model computed from Table 4.1 (default subject)
-``calibrated``  standing  15     ``standing`` with stiffness and damping fitted to stated numbers
-``dri``         seated    1      Dynamic Response Index spine model (ejection seats), per kg
-==============  ========  =====  ==========================================================
+=====================  ========  =====  =====================================================
+name                   posture   dofs   what it is
+=====================  ========  =====  =====================================================
+``thesis``             standing  15     the thesis's model as published (Tables 4.4, 4.5, 5.6)
+``standing``           standing  15     the thesis's model computed from Table 4.1 (default subject)
+``calibrated``         standing  15     ``standing`` with dashpots by tissue group, its peak at 5.5 Hz
+``seated``             seated    15     the thesis's segments sitting (:func:`~biodyn_ctrl.seated_model`)
+``calibrated_seated``  seated    15     ``seated`` fitted to ISO 5982 and Fairley & Griffin
+``dri``                seated    1      Dynamic Response Index spine model (ejection seats), per kg
+``giacomin_2007_...``  seated    1      Giacomin's allometric model (``body_mass=`` in kg)
+=====================  ========  =====  =====================================================
+
+A one-dof model file whose ``metadata["regression"]`` gives ``m1_kg``, ``k1_N_per_m`` and
+``c1_N_s_per_m`` as functions of the body mass M (``{coefficient, exponent}`` each,
+``value = coefficient · M^exponent``) is rebuilt for another mass by
+``published_model(name, body_mass=M)`` within ``metadata["regression_mass_range_kg"]``; the mass
+its one dof does not carry rides on the seat (``base_mass``).
 
 Each call returns a new model, so a caller may change it freely.
 """
@@ -30,9 +39,11 @@ from pathlib import Path
 import pandas as pd
 
 from biodyn_ctrl.body.network import LumpedModel
+from biodyn_ctrl.body.seated import seated_model
 from biodyn_ctrl.body.standing import THESIS_CITATION, standing_model, thesis_model
 from biodyn_ctrl.errors import BiodynError
 from biodyn_ctrl.studies.calibration import calibrated_model, calibration_read_at
+from biodyn_ctrl.validation import finite_number
 
 __all__ = ["MODELS_DIR", "THESIS_CITATION", "LIBRARY_COLUMNS", "model_library", "published_model", "model_path"]
 
@@ -53,6 +64,7 @@ LIBRARY_COLUMNS = (
 )
 
 _DIRECTION = "vertical (z); force inputs at the feet and hands, or a platform under the feet"
+_SEATED_DIRECTION = "vertical (z); a rigid seat and footrest moving together (a_base), or force inputs"
 
 #: The thesis's two models: how each is built and what the library says of it.
 _BUILT = {
@@ -75,17 +87,40 @@ _BUILT = {
     },
     "calibrated": {
         "build": calibrated_model,
-        "description": "the thesis's 15-mass standing model (masses and topology of standing_model()) with its "
-        "elastic modulus and one modal damping ratio fitted by bd.fit to a target curve built from "
-        "stated numbers: apparent-mass peak at 5.5 Hz, the centre of the 5-6 Hz stated for standing "
-        "people, and damping ratio 0.475, stated for SEATED people (no standing value was found); "
-        "not fitted to any measured curve (data/calibrated_standing.yaml, docs/measurements.md)",
-        "validated_against": "the two stated numbers it is calibrated to (Matsumoto & Griffin 2002: 5-6 Hz; "
-        "Fairley & Griffin 1989: zeta = 0.475, seated); nothing else: its transmissibilities "
-        "and its response above 10 Hz are not calibrated",
-        "checks": "apparent-mass peak 5.5 Hz (inside 5-6 Hz); damping ratio of the fundamental 0.474 (stated "
-        "0.475); the fit reproduced from its stored set-up (tests/model/test_calibration.py)",
+        "description": "the thesis's 15-mass standing model (masses and topology of standing_model()) with a "
+        "dashpot beside every spring (one damping ratio per tissue group, carried over from the "
+        "calibrated seated body) and its moduli multiplied by one factor so that the apparent mass "
+        "peaks at 5.5 Hz, the centre of the 5-6 Hz stated for standing people "
+        "(data/calibrated_standing.yaml, docs/measurements.md)",
+        "validated_against": "the one stated number it is calibrated to (Matsumoto & Griffin 2002: 5-6 Hz); "
+        "nothing else: the height of its peak, its damping, its transmissibilities and its "
+        "response above 10 Hz are not calibrated",
+        "checks": "apparent-mass peak 5.5 Hz (inside 5-6 Hz); the fit reproduced from its stored set-up "
+        "(tests/studies/test_calibration.py)",
         "read_at": calibration_read_at,
+    },
+    "seated": {
+        "build": seated_model,
+        "posture": "seated",
+        "description": "the thesis's 15 segments (Table 4.1, 50th-percentile US male, 68.44 kg) in the sitting "
+        "posture: pelvis and thighs on a rigid seat through the buttock and thigh tissue (the new "
+        "seat-contact stiffness, eq. 4.6), the spine and torso above, the arms hanging, the lower "
+        "legs and feet on a footrest moving with the seat; the thesis's eq. 5.1 dashpots",
+        "validated_against": "nothing: as the thesis's standing model, nearly undamped (eq. 5.1 dashpots)",
+        "checks": "static apparent mass equals the total mass; the unchanged springs equal the standing "
+        "body's (tests/body/test_seated.py)",
+    },
+    "calibrated_seated": {
+        "build": lambda: calibrated_model(posture="seated"),
+        "posture": "seated",
+        "description": "the seated body with a dashpot beside every spring, its moduli and two tissue damping "
+        "ratios fitted jointly to the ISO 5982:2001 mean seat-to-head transmissibility and the "
+        "normalised seat apparent mass of Fairley & Griffin 1989 (data/calibrated_seated.yaml)",
+        "validated_against": "the two curves it is fitted to (0.5-20 Hz, magnitude and phase); no backrest, "
+        "feet on a footrest moving with the seat",
+        "checks": "seat-to-head transmissibility within 0.05 of the ISO 5982 mean over 0.5-20 Hz; the fit "
+        "reproduced from its stored set-up (tests/studies/test_seated_calibration.py)",
+        "read_at": lambda: calibration_read_at("seated"),
     },
 }
 
@@ -127,13 +162,16 @@ def _check_name(name: object) -> None:
         raise BiodynError("name", name, f"unknown published model; the models are {_names()}")
 
 
-def published_model(name: str) -> LumpedModel:
+def published_model(name: str, *, body_mass: float | None = None) -> LumpedModel:
     """A model of the library, with its citation in ``.source``.
 
     Parameters
     ----------
     name : str
         A name of :func:`model_library` (``"thesis"``, ``"standing"``, ``"dri"``, ...).
+    body_mass : float, optional
+        The total body mass in kg of a model whose file gives its values as regressions on it
+        (``giacomin_2007_allometric``); default the file's own.
 
     Returns
     -------
@@ -147,7 +185,8 @@ def published_model(name: str) -> LumpedModel:
     Raises
     ------
     BiodynError
-        For an unknown name (the message lists the names).
+        For an unknown name (the message lists the names), or a body mass for a model without
+        regressions or outside their range.
 
     Examples
     --------
@@ -161,21 +200,48 @@ def published_model(name: str) -> LumpedModel:
     """
     _check_name(name)
     if name in _BUILT:
+        if body_mass is not None:
+            raise BiodynError("body_mass", body_mass, f"{name!r} is built from a subject; give it a Subject instead")
         entry = _BUILT[name]
         model = entry["build"]()
-        if name != "calibrated":  # the calibrated model cites its targets' sources too
+        if not name.startswith("calibrated"):  # the calibrated models cite their targets' sources too
             model.source = THESIS_CITATION
         model.description = entry["description"]
+        posture = entry.get("posture", "standing")
         model.metadata = {
-            "posture": "standing",
-            "direction": _DIRECTION,
+            **model.metadata,  # its damping, its calibration record, the seated body's supports
+            "posture": posture,
+            "direction": _SEATED_DIRECTION if posture == "seated" else _DIRECTION,
             "degrees_of_freedom": model.n,
             "validated_against": entry["validated_against"],
             "checks": entry["checks"],
             "read_at": entry["read_at"]() if "read_at" in entry else ["the thesis (the seed text of this project)"],
         }
         return model
-    return LumpedModel.from_file(model_path(name))
+    model = LumpedModel.from_file(model_path(name))
+    return model if body_mass is None else _for_body_mass(model, body_mass)
+
+
+def _for_body_mass(template: LumpedModel, body_mass) -> LumpedModel:
+    """A one-dof regression model rebuilt for a total body mass in kg (the module notes)."""
+    meta = template.metadata
+    regression = meta.get("regression")
+    if not regression or template.n != 1:
+        raise BiodynError("body_mass", body_mass, f"model {template.name!r} has no regression on the body mass")
+    low, high = meta["regression_mass_range_kg"]
+    mass = finite_number("body_mass", body_mass, "kg")
+    if not low <= mass <= high:
+        raise BiodynError("body_mass", body_mass, f"outside {low:g}-{high:g} kg, the range the regressions span")
+    value = {key: spec["coefficient"] * mass ** spec["exponent"] for key, spec in regression.items()}
+    dof = template.dofs[0]
+    spring, damper = template.springs[0], template.dampers[0]
+    return template.replaced(
+        masses={dof: value["m1_kg"]},
+        springs=[(dof, "ground", value["k1_N_per_m"], spring.label)],
+        dampers=[(dof, "ground", value["c1_N_s_per_m"], damper.label)],
+        base_mass=mass - value["m1_kg"],
+        metadata={**meta, "body_mass_kg": mass},
+    )
 
 
 def _checks_text(checks) -> str:

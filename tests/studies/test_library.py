@@ -22,7 +22,7 @@ from biodyn_ctrl.dynamics.frequency_domain.biodynamic import apparent_mass, tran
 from biodyn_ctrl.studies.library import LIBRARY_COLUMNS, MODELS_DIR, model_library, model_path, published_model
 
 FILES = sorted((Path(bd.__file__).parent / MODELS_DIR).glob("*.yaml"))
-NAMES = ["thesis", "standing", "calibrated"] + [path.stem for path in FILES]
+NAMES = ["thesis", "standing", "calibrated", "seated", "calibrated_seated"] + [path.stem for path in FILES]
 META_KEYS = {"posture", "direction", "degrees_of_freedom", "validated_against", "checks", "read_at"}
 
 
@@ -54,6 +54,22 @@ def _dri_per_velocity_change(model, check):
     return _omega(model) ** 2 * compression.max() / model.metadata["gravity_m_per_s2"] / dv
 
 
+def _stated_approximation(model, check):
+    """The undamped natural frequency of a one-dof regression model, against the source's approximation.
+
+    The source states "fn ~ 15.63 M^-0.29"; the file's value is that approximation at its body mass.
+    Computed here by control.damp of the state space, to compare within the approximation's rounding.
+    """
+    wn, _, _ = control.damp(model.to_statespace("base"), doprint=False)
+    return float(wn[0] / (2 * np.pi))
+
+
+def _regression_coefficient(model, check):
+    """sqrt(k1 coefficient / m1 coefficient) / 2 pi: the coefficient the regressions imply for fn."""
+    reg = model.metadata["regression"]
+    return float(np.sqrt(reg["k1_N_per_m"]["coefficient"] / reg["m1_kg"]["coefficient"]) / (2 * np.pi))
+
+
 def _compression_at_dri(model, check):
     dri = float(check["quantity"].rsplit(" ", 1)[-1])
     return dri * model.metadata["gravity_m_per_s2"] / _omega(model) ** 2 * 1e3  # mm
@@ -65,6 +81,12 @@ COMPUTE = {
     "damping ratio": (_damping_ratio, 1e-9),
     "DRI per velocity change of a short shock": (_dri_per_velocity_change, 0.005),  # "3.96": 3 digits
     "spinal compression at DRI 17.7": (_compression_at_dri, 0.01),  # "about 62 mm"
+    # "~ 15.63 M^-0.29": an approximation of the regressions' own 15.630 M^-0.2893 (0.3 % at 68.44 kg)
+    "undamped natural frequency by the stated approximation 15.63 M^-0.29": (_stated_approximation, 0.005),
+    "coefficient of the natural frequency implied by the regressions, sqrt(6701.58/0.6949)/(2 pi)": (
+        _regression_coefficient,
+        0.0005,
+    ),
 }
 
 CHECKS = [(path.stem, i) for path in FILES for i in range(len(published_model(path.stem).metadata["checks"]))]
@@ -147,7 +169,36 @@ def test_library_table_is_complete():
         assert row.citation == model.source and row.citation
         assert row.posture in ("seated", "standing")
         assert all(isinstance(value, str) and value for value in (row.direction, row.description, row[6], row.checks))
+    postures = table.set_index("name")["posture"]
+    assert postures["seated"] == postures["calibrated_seated"] == "seated" and postures["calibrated"] == "standing"
     assert table.set_index("name").loc["dri", "degrees of freedom"] == 1
+
+
+def test_giacomin_model_follows_its_regressions_for_any_body_mass():
+    """fn ≈ 15.63 M^-0.29 Hz within 1 % over the regressions' range; the static apparent mass is M;
+    m1, k1, c1 the stated regressions at M; outside the range, and for other models, a clear error."""
+    for mass in (5.98, 20.0, 68.44, 108.0):
+        model = published_model("giacomin_2007_allometric", body_mass=mass)
+        assert natural_frequencies(model)[0] == pytest.approx(15.63 * mass**-0.29, rel=0.01)
+        assert apparent_mass(model, [0.0]).amplitude("F_base")[0] == pytest.approx(mass, rel=1e-12)
+        assert model.masses[0] == pytest.approx(0.6949 * mass**1.0485, rel=1e-12)
+        assert model.K[0, 0] == pytest.approx(6701.58 * mass**0.47, rel=1e-12)
+        assert model.C[0, 0] == pytest.approx(63.45 * mass**0.74, rel=1e-12)
+    stored, rebuilt = (
+        published_model("giacomin_2007_allometric"),
+        published_model("giacomin_2007_allometric", body_mass=68.44),
+    )
+    np.testing.assert_allclose(
+        [rebuilt.K[0, 0], rebuilt.C[0, 0], rebuilt.base_mass],
+        [stored.K[0, 0], stored.C[0, 0], stored.base_mass],
+        rtol=1e-9,
+    )
+    with pytest.raises(BiodynError, match="5.98-108 kg"):
+        published_model("giacomin_2007_allometric", body_mass=150.0)
+    with pytest.raises(BiodynError, match="no regression"):
+        published_model("dri", body_mass=70.0)
+    with pytest.raises(BiodynError, match="Subject"):
+        published_model("standing", body_mass=70.0)
 
 
 def test_thesis_models_carry_the_thesis_citation():
