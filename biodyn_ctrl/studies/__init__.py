@@ -2,9 +2,13 @@
 
 Modules::
 
-    fitting         fit(): a model's parameters fitted to measured responses -> FitResult
-    published_data  published measurements (curves and summary numbers) with their sources
-    calibration     calibrated_model(): the body fitted to published targets, read from data
+    least_squares   the core every fit shares: parameter scaling, the bounded solve, standard errors
+    fitting         fit(): a model's parameters fitted to a measured response -> FitResult
+    joint_fit       fit_targets(): one model fitted to several measured curves at once -> JointFitResult
+    published_data  published measurements (curves, summary numbers, transfer functions) with their sources
+    calibration_targets  the measured curves of the calibrations (ISO 5982, Fairley & Griffin) and misfits
+    seated_calibration   the calibrated seated body: its joint fit and its data file
+    calibration     calibrated_model(posture=...): the calibrated bodies, read from data; the standing fit
     library         published lumped models of others, as model files with their sources
     populations     population(): many subjects at once, in process or on Dask -> one table
 

@@ -1,39 +1,35 @@
-"""The calibrated standing model: the thesis's 15 masses, stiffness and damping fitted to stated numbers.
+"""The calibrated bodies to design with: ``calibrated_model(subject, posture="standing" | "seated")``.
 
-:func:`calibrated_model` is the model to design with. It is the thesis's 15-mass standing
-model (:func:`~biodyn_ctrl.body.standing.standing_model`: the same segment masses, the same
-springs between the same segments) with two numbers changed, both fitted by
-:func:`biodyn_ctrl.fit`:
+Both are the thesis's 15 segments damped by **dashpots where the springs are**, a damping ratio
+per tissue group (:mod:`biodyn_ctrl.body.tissue_damping`), so that their damping matrices have
+an entry only where an element joins two masses. Their values are read from data files; nothing
+is fitted at run time, and :func:`fit_calibration` re-runs either fit from its stored set-up.
 
-* the **elastic modulus** ``E`` of eq. 4.6, which scales every spring alike (so every natural
-  frequency by ``√E``, the mode shapes unchanged);
-* one **modal damping ratio** ``ζ`` for every mode (``damping="modal"``), in place of the
-  thesis's blood-viscosity dashpots (ζ ≈ 0.001).
+* ``"seated"`` (:mod:`biodyn_ctrl.studies.seated_calibration`): fitted to two measured curves,
+  the ISO 5982:2001 mean seat-to-head transmissibility (magnitude and phase) and the normalised
+  seat apparent mass of Fairley & Griffin (1989).
+* ``"standing"`` (this module, ``biodyn_ctrl/data/calibrated_standing.yaml``): no measured
+  curve of the standing body could be read (``docs/models.md``), only the band of its principal
+  resonance, 5–6 Hz (Matsumoto & Griffin 2002). So this calibration fits **one** number to that
+  **one** claim and takes the rest from the seated calibration:
 
-What it is fitted to is **not measured data**: no measured apparent-mass curve of the standing
-body could be read (``docs/models.md``). It is a *target curve built from two stated numbers*:
+  - the damping ratios of the trunk's tissues and of the arms, and the ratio of the arms'
+    modulus to the body's, are **carried over** from ``calibrated_seated.yaml`` — an assumption
+    (the same tissues in both postures), stated, not checked;
+  - **one stiffness factor** λ multiplies both moduli (the thesis says the fractions of bone and
+    tissue behind E change "from one posture to another", section 4.3.1), found by root-finding
+    so that the apparent mass ``F_base / a_base`` peaks at 5.5 Hz, the centre of the band; the
+    file also gives the λ that keep the peak inside 5–6 Hz.
 
-* the apparent mass of standing people peaks at 5–6 Hz (Matsumoto & Griffin 2002, the data
-  set ``matsumoto_griffin_2002_standing``): the target peaks at the band's centre, 5.5 Hz;
-* the principal whole-body resonance is damped with ζ = 0.475 — a value stated for **seated**
-  people (Fairley & Griffin 1989, ``fairley_griffin_1989_seated``), because no standing value
-  was found.
+  It **cannot claim** the height or width of the peak, the damping of any mode, any
+  transmissibility, or anything above about 10 Hz.
 
-The target has the structure of Fairley and Griffin's one-degree-of-freedom model, a sprung mass
-plus a mass moving with the support (``(1 − μ) + μ T(f)``, see :func:`calibration_target`),
-with the sprung fraction μ computed from the thesis's model (its fundamental's effective modal
-mass, 89.4 %). It is fitted over 0.5–10 Hz, magnitude and phase, where the fundamental makes
-the apparent mass; above 10 Hz nothing stated constrains the body.
-
-The set-up, the targets with their sources and the fitted values with their standard errors
-live in ``biodyn_ctrl/data/calibrated_standing.yaml`` (:data:`CALIBRATION_FILE`);
-:func:`calibrated_model` reads them and fits nothing. :func:`fit_calibration` re-runs the fit
-from the same set-up (about a second). For another subject the stored ``E`` and ``ζ`` are
-applied to that subject's segments: its masses and so its resonance differ.
+``calibrated_model()`` with no arguments is the standing body, as before.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
@@ -42,384 +38,398 @@ from pathlib import Path
 import numpy as np
 import scipy.optimize
 
-from biodyn_ctrl.body.anthropometry import Subject
 from biodyn_ctrl.body.standing import THESIS_CITATION, StandingModel, standing_model
-from biodyn_ctrl.errors import InputFileError
+from biodyn_ctrl.body.tissue_damping import with_group_damping
+from biodyn_ctrl.dynamics.frequency_domain.biodynamic import apparent_mass
+from biodyn_ctrl.errors import BiodynError, InputFileError
 from biodyn_ctrl.mapping_files import number, read_mapping
-from biodyn_ctrl.studies.fitting import FitResult, fit
-from biodyn_ctrl.validation import is_whole_number
+from biodyn_ctrl.studies.seated_calibration import (
+    calibrated_seated_model,
+    fit_seated_calibration,
+    frequencies_of,
+    seated_calibration_data,
+    setting,
+)
 
 __all__ = [
+    "POSTURES",
     "CALIBRATION_FILE",
-    "Calibration",
-    "calibration_data",
-    "read_calibration",
-    "calibration_target",
-    "target_natural_frequency",
-    "calibration_build",
-    "fit_calibration",
+    "StandingCalibration",
+    "StandingFit",
+    "read_standing_calibration",
+    "standing_calibration_data",
+    "standing_body",
+    "apparent_mass_peak",
+    "fit_standing_calibration",
+    "calibrated_standing_model",
     "calibrated_model",
+    "fit_calibration",
     "calibration_read_at",
 ]
 
-#: The calibration's data file, relative to the package.
+#: The postures with a calibrated body.
+POSTURES = ("standing", "seated")
+#: The standing calibration's data file, relative to the package.
 CALIBRATION_FILE = "data/calibrated_standing.yaml"
-
-_FORMAT_KEY = "biodyn_ctrl_calibration"
-_PARAMETERS = ("elastic_modulus", "damping_ratio")
+_ARMS = ("upper_arm", "lower_arm")
+_CARRIED = ("elastic_modulus", "arm_modulus", "tissue_damping_ratio", "arm_damping_ratio")
+#: What the standing body is calibrated to, in the words its metadata and docs use.
+CLAIM = "apparent-mass peak at 5.5 Hz (the stated band 5-6 Hz) only"
 
 
 @dataclass(frozen=True)
-class Calibration:
-    """The contents of :data:`CALIBRATION_FILE`: targets, target curve, fit set-up, fitted values.
+class StandingCalibration:
+    """The contents of :data:`CALIBRATION_FILE`, with what it carries over from the seated one.
 
     Attributes
     ----------
     peak_hz : float
-        Where the target's apparent mass peaks, Hz (5.5, the centre of :attr:`band_hz`).
+        The target peak frequency of the apparent mass, Hz (5.5).
     band_hz : tuple of float
-        The stated band of the standing body's principal resonance, Hz (5, 6).
-    damping_ratio : float
-        The stated damping ratio of the principal resonance (0.475, a seated value).
-    sprung_fraction : float
-        μ of the target (computed from the thesis's model, not stated).
-    natural_frequency_hz : float
-        f0 of the target, Hz (computed from the three above).
-    freqs_hz : numpy.ndarray
-        The fit's frequencies, Hz.
-    phase : bool
-        Whether magnitude and phase (True) or the magnitude only are fitted.
-    parameters : dict
-        ``{name: (initial, lower, upper)}`` of :func:`biodyn_ctrl.fit`.
-    fitted, standard_errors : dict
-        The fitted ``elastic_modulus`` (Pa) and ``damping_ratio`` (1), and their standard errors.
-    residual_rms : float
-        Relative r.m.s. misfit of the fit (0.002 is 0.2 %).
-    evaluations : int
-        Residual evaluations the fit took.
-    data_sets : dict
-        ``{"peak_frequency": name, "damping_ratio": name}``: the data sets of
-        :func:`biodyn_ctrl.measured_data` that state the targets.
-    path : pathlib.Path
-        The file read.
+        The stated band, Hz (5, 6).
+    data_set : str
+        The data set stating it.
+    bounds : tuple of float
+        Of the stiffness factor λ.
+    search_hz : numpy.ndarray
+        The grid on which the peak is located, Hz.
+    carried : dict
+        The seated calibration's values used here.
+    fitted : dict
+        ``{"stiffness_factor": λ, "factor_band": (low, high)}`` (empty before a fit).
+    path : Path
     """
 
     peak_hz: float
     band_hz: tuple
-    damping_ratio: float
-    sprung_fraction: float
-    natural_frequency_hz: float
-    freqs_hz: np.ndarray
-    phase: bool
-    parameters: dict
+    data_set: str
+    bounds: tuple
+    search_hz: np.ndarray
+    carried: dict
     fitted: dict
-    standard_errors: dict
-    residual_rms: float
-    evaluations: int
-    data_sets: dict
     path: Path
 
 
-def _calibration_path() -> Path:
-    return Path(str(resources.files("biodyn_ctrl").joinpath(CALIBRATION_FILE)))
+def _pair(path, field, value, unit) -> tuple[float, float]:
+    if not isinstance(value, list) or len(value) != 2:
+        raise InputFileError(path, field, value, f"must be [low, high] in {unit}")
+    low, high = (number(path, f"{field}[{i}]", v, unit) for i, v in enumerate(value))
+    if not low < high:
+        raise InputFileError(path, field, value, "must be [low, high] with low below high")
+    return low, high
 
 
-def _get(path, data, *keys):
-    value = data
-    for i, key in enumerate(keys):
-        if not isinstance(value, dict) or key not in value:
-            raise InputFileError(path, ".".join(keys[: i + 1]), None, "missing from the calibration file")
-        value = value[key]
-    return value
-
-
-def read_calibration(path) -> Calibration:
-    """Read a calibration file in the format of :data:`CALIBRATION_FILE` (checked as it is read).
+def read_standing_calibration(path) -> StandingCalibration:
+    """Read and check a standing calibration file (format 2, dashpots by tissue group).
 
     Raises
     ------
     InputFileError
-        Naming the file and the field: a missing entry, text where a number belongs, a wrong
-        format marker, a band that is not two numbers, too few frequencies.
+        Naming the file and the field: a wrong format marker (format 1 was the modal-damping
+        calibration this one replaced), a missing entry, text where a number belongs.
 
     Examples
     --------
-    >>> read_calibration(calibration_data().path).fitted["damping_ratio"]
-    0.47440867
+    >>> standing_calibration_data().band_hz
+    (5.0, 6.0)
     """
     path = Path(path)
     data = read_mapping(path, what="calibration file")
-    if data.get(_FORMAT_KEY) != 1:
-        raise InputFileError(path, _FORMAT_KEY, data.get(_FORMAT_KEY), "must be 1 (the calibration format)")
-
-    def value(*keys, unit):
-        return number(path, ".".join(keys), _get(path, data, *keys), unit)
-
-    band = _get(path, data, "targets", "peak_frequency", "band")
-    if not isinstance(band, list) or len(band) != 2:
-        raise InputFileError(path, "targets.peak_frequency.band", band, "must be [low, high] in Hz")
-    spacing = _get(path, data, "target_curve", "frequencies")
-    points = _get(path, data, "target_curve", "frequencies", "points")
-    if not is_whole_number(points) or points < 3:
-        raise InputFileError(path, "target_curve.frequencies.points", points, "must be a whole number of at least 3")
-    if spacing.get("spacing") != "logarithmic":
-        raise InputFileError(path, "target_curve.frequencies.spacing", spacing.get("spacing"), "must be 'logarithmic'")
-    freqs = np.geomspace(
-        value("target_curve", "frequencies", "from", unit="Hz"),
-        value("target_curve", "frequencies", "to", unit="Hz"),
-        points,
-    )
-    specs, fitted, errors = {}, {}, {}
-    for name in _PARAMETERS:
-        unit = str(_get(path, data, "fit", "parameters", name, "unit"))
-        specs[name] = tuple(value("fit", "parameters", name, part, unit=unit) for part in ("initial", "lower", "upper"))
-        fitted[name] = value("fitted", name, "value", unit=unit)
-        errors[name] = value("fitted", name, "standard_error", unit=unit)
-    phase = _get(path, data, "fit", "phase")
-    if not isinstance(phase, bool):
-        raise InputFileError(path, "fit.phase", phase, "must be true or false")
-    return Calibration(
-        peak_hz=value("targets", "peak_frequency", "value", unit="Hz"),
-        band_hz=tuple(number(path, f"targets.peak_frequency.band[{i}]", v, "Hz") for i, v in enumerate(band)),
-        damping_ratio=value("targets", "damping_ratio", "value", unit="1"),
-        sprung_fraction=value("target_curve", "sprung_mass_fraction", "value", unit="1"),
-        natural_frequency_hz=value("target_curve", "natural_frequency", "value", unit="Hz"),
-        freqs_hz=freqs,
-        phase=phase,
-        parameters=specs,
-        fitted=fitted,
-        standard_errors=errors,
-        residual_rms=value("fitted", "residual_rms", unit="1"),
-        evaluations=int(value("fitted", "evaluations", unit="evaluations")),
-        data_sets={
-            key: str(_get(path, data, "targets", key, "data_set")) for key in ("peak_frequency", "damping_ratio")
-        },
-        path=path,
-    )
+    if data.get("biodyn_ctrl_calibration") != 2:
+        raise InputFileError(
+            path,
+            "biodyn_ctrl_calibration",
+            data.get("biodyn_ctrl_calibration"),
+            "must be 2 (format 1, the modal-damping calibration, was replaced)",
+        )
+    band = _pair(path, "targets.peak_frequency.band", setting(path, data, "targets", "peak_frequency", "band"), "Hz")
+    peak = number(path, "targets.peak_frequency.value", setting(path, data, "targets", "peak_frequency", "value"), "Hz")
+    if not band[0] <= peak <= band[1]:
+        raise InputFileError(path, "targets.peak_frequency.value", peak, f"must lie in the band {list(band)} Hz")
+    spec = setting(path, data, "fit", "parameters", "stiffness_factor")
+    bounds = tuple(number(path, f"fit.parameters.stiffness_factor.{k}", spec.get(k), "") for k in ("lower", "upper"))
+    if not 0.0 < bounds[0] < bounds[1]:
+        raise InputFileError(path, "fit.parameters.stiffness_factor", bounds, "must be 0 < lower < upper")
+    grid = frequencies_of(path, setting(path, data, "fit", "search"), "fit.search")
+    names = setting(path, data, "carried_over", "parameters")
+    seated = seated_calibration_data()
+    if not isinstance(names, list) or sorted(names) != sorted(_CARRIED):
+        raise InputFileError(path, "carried_over.parameters", names, f"must be {list(_CARRIED)}")
+    fitted = {}
+    if setting(path, data, "fitted"):
+        factor = setting(path, data, "fitted", "stiffness_factor")
+        fitted = {
+            "stiffness_factor": number(path, "fitted.stiffness_factor.value", factor.get("value"), ""),
+            "factor_band": _pair(
+                path, "fitted.stiffness_factor.band_for_5_to_6_hz", factor.get("band_for_5_to_6_hz"), ""
+            ),
+        }
+    data_set = str(setting(path, data, "targets", "peak_frequency", "data_set"))
+    carried = {name: seated.fitted[name] for name in _CARRIED} if seated.fitted else {}
+    return StandingCalibration(peak, band, data_set, bounds, grid, carried, fitted, path)
 
 
 @lru_cache(maxsize=1)
-def _cached() -> Calibration:
-    return read_calibration(_calibration_path())
+def _cached() -> StandingCalibration:
+    return read_standing_calibration(Path(str(resources.files("biodyn_ctrl").joinpath(CALIBRATION_FILE))))
 
 
-def calibration_data() -> Calibration:
-    """The calibration as stored in :data:`CALIBRATION_FILE` (targets, set-up, fitted values).
-
-    Examples
-    --------
-    >>> data = calibration_data()
-    >>> data.peak_hz, data.band_hz, data.damping_ratio
-    (5.5, (5.0, 6.0), 0.475)
-    >>> data.data_sets["damping_ratio"]
-    'fairley_griffin_1989_seated'
-    """
+def standing_calibration_data() -> StandingCalibration:
+    """The standing calibration as stored (with the seated values it carries over)."""
     return _cached()
 
 
-def _shape(r, zeta: float, mu: float):
-    """``(1 − μ) + μ (1 + 2jζr)/(1 − r² + 2jζr)``: Fairley and Griffin's structure, normalised."""
-    r = np.asarray(r, dtype=float)
-    return (1.0 - mu) + mu * (1.0 + 2j * zeta * r) / (1.0 - r * r + 2j * zeta * r)
-
-
-def target_natural_frequency(peak_hz: float, damping_ratio: float, sprung_fraction: float) -> float:
-    """f0 (Hz) of the target whose apparent-mass magnitude peaks at ``peak_hz``.
-
-    A heavily damped apparent mass peaks below its natural frequency: for ζ = 0.475 and a
-    sprung fraction of 1, at 0.865 f0.
-
-    Parameters
-    ----------
-    peak_hz : float
-        Where ``|M(f)|`` is to peak, Hz.
-    damping_ratio : float
-        ζ of the sprung mass, ``0 < ζ < 0.7`` (a larger ζ leaves no peak below f0 to place).
-    sprung_fraction : float
-        μ, ``0 < μ ≤ 1``.
-
-    Returns
-    -------
-    float
-        f0 in Hz.
-
-    Examples
-    --------
-    >>> round(5.5 / target_natural_frequency(5.5, 0.475, 1.0), 4)   # r of the peak, one dof
-    0.8647
-    """
-    result = scipy.optimize.minimize_scalar(
-        lambda r: -abs(_shape(r, damping_ratio, sprung_fraction)),
-        bounds=(0.05, 1.0),
-        method="bounded",
-        options={"xatol": 1e-12},
-    )
-    return float(peak_hz / result.x)
-
-
-def calibration_target(freqs_hz, *, calibration: Calibration | None = None) -> np.ndarray:
-    """The target curve of the calibration: a normalised apparent mass built from stated numbers.
-
-    **Not measured data.** ``(1 − μ) + μ (1 + 2jζr)/(1 − r² + 2jζr)`` with ``r = f/f0``: a
-    sprung mass fraction μ on a spring and dashpot of damping ratio ζ (0.475, stated for
-    seated people), the rest moving with the support, f0 placed so that ``|M|`` peaks at 5.5 Hz
-    (the centre of the stated 5–6 Hz band of standing people).
+def standing_body(
+    stiffness_factor: float,
+    *,
+    elastic_modulus: float,
+    arm_modulus: float,
+    tissue_damping_ratio: float,
+    arm_damping_ratio: float,
+    subject=None,
+) -> StandingModel:
+    """The standing body with a dashpot beside every spring and two moduli, both times ``stiffness_factor``.
 
     Parameters
     ----------
-    freqs_hz : array_like
-        Frequencies in Hz.
-    calibration : Calibration, optional
-        Default :func:`calibration_data`.
-
-    Returns
-    -------
-    numpy.ndarray
-        Complex normalised apparent mass (1; 1 at 0 Hz), one value per frequency.
-
-    Examples
-    --------
-    >>> target = calibration_target([0.0, 5.5])
-    >>> float(target[0].real), round(float(abs(target[1])), 4)
-    (1.0, 1.4365)
-    """
-    data = calibration_data() if calibration is None else calibration
-    return _shape(
-        np.asarray(freqs_hz, dtype=float) / data.natural_frequency_hz, data.damping_ratio, data.sprung_fraction
-    )
-
-
-def calibration_build(elastic_modulus: float, damping_ratio: float, subject: Subject | None = None) -> StandingModel:
-    """The model the calibration varies: ``standing_model(subject, elastic_modulus=E, damping="modal", damping_ratio=ζ)``.
-
-    Parameters
-    ----------
-    elastic_modulus : float
-        ``E`` of eq. 4.6 in Pa (the thesis's: 1.08 MPa).
-    damping_ratio : float
-        ζ of every mode, ``0 ≤ ζ < 1``.
+    stiffness_factor : float
+        λ, dimensionless, multiplying both moduli.
+    elastic_modulus, arm_modulus : float
+        ``E`` in Pa of every segment but the arms, and of the upper and lower arms (before λ).
+    tissue_damping_ratio, arm_damping_ratio : float
+        ζ at 5 Hz of the groups neck, spine, pelvis and legs, and of the arms.
     subject : Subject, optional
-        Default: the 50th-percentile preset.
+
+    Raises
+    ------
+    BiodynError
+        For a stiffness factor that is not a positive number.
 
     Examples
     --------
-    >>> model = calibration_build(1.0e7, 0.4)
-    >>> model.metadata["damping"]
-    {'kind': 'modal', 'damping_ratio': 0.4}
+    >>> body = standing_body(5.0, elastic_modulus=1.4e6, arm_modulus=7e5, tissue_damping_ratio=0.3,
+    ...                      arm_damping_ratio=0.3)
+    >>> body.metadata["damping"]["kind"], len(body.dampers)
+    ('group', 16)
     """
-    return standing_model(subject, elastic_modulus=elastic_modulus, damping="modal", damping_ratio=damping_ratio)
+    if (
+        isinstance(stiffness_factor, bool)
+        or not isinstance(stiffness_factor, (int, float))
+        or not (math.isfinite(stiffness_factor) and stiffness_factor > 0)
+    ):
+        raise BiodynError("stiffness_factor", stiffness_factor, "must be a positive number (1 keeps the seated moduli)")
+    body = standing_model(
+        subject,
+        elastic_modulus=stiffness_factor * elastic_modulus,
+        moduli=dict.fromkeys(_ARMS, stiffness_factor * arm_modulus),
+    )
+    ratios = dict.fromkeys(("neck", "spine", "pelvis", "legs"), tissue_damping_ratio) | {"arms": arm_damping_ratio}
+    damped = with_group_damping(body, ratios)
+    damped.metadata = {**damped.metadata, "posture": "standing", "stiffness_factor": float(stiffness_factor)}
+    return damped
 
 
-def fit_calibration(*, calibration: Calibration | None = None) -> FitResult:
-    """Re-run the calibration's fit from its stored set-up (about a second).
+def apparent_mass_peak(model, search_hz) -> tuple[float, float]:
+    """``(frequency in Hz, modulus in kg)`` of the largest apparent mass on a grid, refined.
 
-    :func:`biodyn_ctrl.fit` of :func:`calibration_build` (preset subject) to
-    :func:`calibration_target` at the stored frequencies, magnitude and phase, from the stored
-    initial values within the stored bounds. Its standard errors come from the Jacobian with
-    the misfit as the noise: they say how closely the 15-mass body can take the target's
-    shape, not how well anyone has measured the body.
+    The grid's maximum is refined by bounded golden-section search between its neighbours.
+    """
+    grid = np.asarray(search_hz, dtype=float)
+    values = apparent_mass(model, grid).amplitude("F_base")
+    i = int(np.argmax(values))
+    low, high = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
+    best = scipy.optimize.minimize_scalar(
+        lambda f: -apparent_mass(model, [f]).amplitude("F_base")[0],
+        bounds=(low, high),
+        method="bounded",
+        options={"xatol": 1e-6},
+    )
+    return float(best.x), float(-best.fun)
+
+
+@dataclass(frozen=True)
+class StandingFit:
+    """The standing calibration's result: the stiffness factor and what it gives.
+
+    Attributes
+    ----------
+    parameters : dict
+        ``{"stiffness_factor": λ}``.
+    factor_band : tuple of float
+        The λ that put the peak at the band's two ends.
+    peak_hz, peak_kg : float
+        Where the apparent mass peaks and its modulus there.
+    model : StandingModel
+    band_hz : tuple of float
+        The stated band, Hz.
+    """
+
+    parameters: dict
+    factor_band: tuple
+    peak_hz: float
+    peak_kg: float
+    model: StandingModel
+
+    @property
+    def stiffness_factor(self) -> float:
+        return self.parameters["stiffness_factor"]
+
+    def __str__(self) -> str:
+        return (
+            f"standing: stiffness factor {self.stiffness_factor:.5g} (peak in 5-6 Hz for "
+            f"{self.factor_band[0]:.4g}-{self.factor_band[1]:.4g}); apparent-mass peak "
+            f"{self.peak_kg:.2f} kg = {self.peak_kg / self.model.total_mass:.3f} x static at {self.peak_hz:.3f} Hz"
+        )
+
+    band_hz: tuple = (5.0, 6.0)
+
+    def plot(self, path=None, **options):
+        """The apparent mass over the stated band; see :func:`biodyn_ctrl.plots.fit_plots.plot_peak_fit`."""
+        from biodyn_ctrl.plots.fit_plots import plot_peak_fit
+
+        return plot_peak_fit(self, self.band_hz, path=path, **options)
+
+
+def fit_standing_calibration(*, calibration: StandingCalibration | None = None) -> StandingFit:
+    """Re-run the standing calibration: the stiffness factor that puts the apparent-mass peak at 5.5 Hz.
+
+    Raises
+    ------
+    BiodynError
+        When no factor within the bounds places the peak there.
+    """
+    data = standing_calibration_data() if calibration is None else calibration
+
+    def peak_at(log_factor: float) -> float:
+        return apparent_mass_peak(standing_body(10.0**log_factor, **data.carried), data.search_hz)[0]
+
+    low, high = (math.log10(b) for b in data.bounds)
+
+    def root(target: float) -> float:
+        try:
+            return 10.0 ** scipy.optimize.brentq(lambda u: peak_at(u) - target, low, high, xtol=1e-10)
+        except ValueError:
+            raise BiodynError(
+                "stiffness_factor", data.bounds, f"no factor in these bounds puts the peak at {target} Hz"
+            ) from None
+
+    factor = root(data.peak_hz)
+    band = (root(data.band_hz[0]), root(data.band_hz[1]))
+    model = standing_body(factor, **data.carried)
+    frequency, height = apparent_mass_peak(model, data.search_hz)
+    return StandingFit({"stiffness_factor": factor}, band, frequency, height, model, data.band_hz)
+
+
+def calibrated_standing_model(subject=None) -> StandingModel:
+    """The standing body to design with: dashpots by tissue group, the stored moduli and ratios.
+
+    Examples
+    --------
+    >>> body = calibrated_standing_model()
+    >>> body.metadata["calibration"]["claims"]
+    'apparent-mass peak at 5.5 Hz (the stated band 5-6 Hz) only'
+    """
+    data = standing_calibration_data()
+    if not data.fitted or not data.carried:
+        raise InputFileError(data.path, "fitted", None, "holds no fit yet; run tools/make_calibration.py")
+    model = standing_body(data.fitted["stiffness_factor"], **data.carried, subject=subject)
+    model.name = f"calibrated standing model ({model.subject.name})"
+    model.source = (
+        f"{THESIS_CITATION}. Stiffness fitted to the apparent-mass peak band of standing people "
+        "(Matsumoto & Griffin 2002); damping carried over from the seated calibration (ISO 5982:2001 "
+        "seat-to-head transmissibility, Fairley & Griffin 1989 apparent mass)"
+    )
+    model.metadata = {
+        **model.metadata,
+        "calibration": {
+            "file": CALIBRATION_FILE,
+            "stiffness_factor": data.fitted["stiffness_factor"],
+            "carried_over": dict(data.carried),
+            "claims": CLAIM,
+        },
+    }
+    return model
+
+
+def _check_posture(posture) -> str:
+    if not isinstance(posture, str) or posture not in POSTURES:
+        raise BiodynError("posture", posture, f"unknown; the postures with a calibrated body are {list(POSTURES)}")
+    return posture
+
+
+def calibrated_model(subject=None, *, posture: str = "standing"):
+    """The calibrated body to design with, in a posture.
+
+    Parameters
+    ----------
+    subject : Subject, optional
+        Default: the 50th-percentile US male preset (68.44 kg); another subject gets the stored
+        moduli and damping ratios applied to its own segments.
+    posture : {"standing", "seated"}
+        ``"standing"`` (default): the apparent mass peaks at 5.5 Hz, the centre of the stated
+        5–6 Hz, and nothing else is claimed; ``"seated"``: fitted to the ISO 5982 mean
+        seat-to-head transmissibility and Fairley & Griffin's apparent mass, on a rigid seat
+        with the feet on a footrest moving with it, no backrest.
 
     Returns
     -------
-    FitResult
+    StandingModel or SeatedModel
+        A new model each call, damped by dashpots beside its springs;
+        ``metadata["calibration"]`` says what it is calibrated to and where the values are.
+
+    Raises
+    ------
+    BiodynError
+        For an unknown posture (the message lists them) or a bad subject.
 
     Examples
     --------
-    >>> result = fit_calibration()
-    >>> result.success, round(result.parameters["damping_ratio"], 4), round(result.parameters["elastic_modulus"] / 1e6, 2)
-    (True, 0.4744, 10.41)
+    >>> calibrated_model(posture="seated").metadata["posture"]
+    'seated'
+    >>> calibrated_model(posture="lying")
+    Traceback (most recent call last):
+    ...
+    biodyn_ctrl.errors.BiodynError: posture = 'lying': unknown; the postures with a calibrated body are ['standing', 'seated']
     """
-    data = calibration_data() if calibration is None else calibration
-    target = calibration_target(data.freqs_hz, calibration=data)
-    return fit(
-        calibration_build,
-        data.freqs_hz,
-        target if data.phase else np.abs(target),
-        data.parameters,
-        quantity="normalised_apparent_mass",
-    )
+    if _check_posture(posture) == "seated":
+        return calibrated_seated_model(subject)
+    return calibrated_standing_model(subject)
 
 
-def _data_sets(data: Calibration) -> dict:
-    from biodyn_ctrl.studies.published_data import measured_data
+def fit_calibration(posture: str = "standing"):
+    """Re-run a posture's calibration from its stored set-up (about a second each).
 
-    table = measured_data().set_index("name")
-    return {key: table.loc[name] for key, name in data.data_sets.items()}
+    Returns
+    -------
+    StandingFit or JointFitResult
+        ``"standing"``: the stiffness factor and the peak it gives; ``"seated"``: the joint fit
+        of the two curves (:func:`~biodyn_ctrl.fit_targets`).
+
+    Raises
+    ------
+    BiodynError
+        For an unknown posture.
+    """
+    if _check_posture(posture) == "seated":
+        return fit_seated_calibration()
+    return fit_standing_calibration()
 
 
-def _citation(data: Calibration) -> str:
-    rows = _data_sets(data)
-    return (
-        f"{THESIS_CITATION}. Calibrated to the apparent-mass peak band of standing people stated in [1] and to "
-        f"the damping ratio of seated people stated in [2]. [1] {rows['peak_frequency']['source']} "
-        f"[2] {rows['damping_ratio']['source']}"
-    )
-
-
-def calibration_read_at() -> list[str]:
-    """Where the calibrated model's values were read: the thesis, then the targets' data sets' addresses.
+def calibration_read_at(posture: str = "standing") -> list[str]:
+    """Where a calibrated body's values were read: the thesis, then its targets' data sets' addresses.
 
     Examples
     --------
     >>> calibration_read_at()[0]
     'the thesis (the seed text of this project)'
     """
+    from biodyn_ctrl.studies.published_data import measured_data
+
+    sets = list(seated_calibration_data().data_sets.values())
+    if _check_posture(posture) == "standing":
+        sets = [standing_calibration_data().data_set, *sets]
+    table = measured_data().set_index("name")
     addresses = ["the thesis (the seed text of this project)"]
-    for row in _data_sets(calibration_data()).values():
-        addresses += [a.strip() for a in row["read at"].split(";") if a.strip() not in addresses]
+    for name in sets:
+        addresses += [a.strip() for a in table.loc[name, "read at"].split(";") if a.strip() not in addresses]
     return addresses
-
-
-def calibrated_model(subject: Subject | None = None) -> StandingModel:
-    """The standing model to design with: the thesis's 15 masses, stiffness and damping calibrated.
-
-    ``standing_model(subject, elastic_modulus=E, damping="modal", damping_ratio=ζ)`` with the
-    fitted ``E`` and ``ζ`` read from :data:`CALIBRATION_FILE` (no fit at run time). For the
-    default subject its apparent mass peaks at 5.5 Hz — the centre of the 5–6 Hz stated for
-    standing people (Matsumoto & Griffin 2002) — and its fundamental is damped with ζ ≈ 0.475,
-    the value stated for **seated** people (Fairley & Griffin 1989; no standing value was
-    found). It is calibrated to those two numbers only, through a target curve built from them
-    (:func:`calibration_target`), not to a measured curve; above about 10 Hz, and for the
-    transmissibility to any segment, nothing was calibrated.
-
-    Parameters
-    ----------
-    subject : Subject, optional
-        Default: the 50th-percentile US male preset (68.44 kg). Another subject gets the stored
-        ``E`` and ``ζ`` applied to its own segments, so its resonance follows its masses.
-
-    Returns
-    -------
-    StandingModel
-        A new model each call; ``metadata["calibration"]`` holds the fitted values, their
-        standard errors and the file they came from.
-
-    Raises
-    ------
-    BiodynError
-        For a subject that is not a :class:`~biodyn_ctrl.Subject`.
-
-    Examples
-    --------
-    >>> model = calibrated_model()
-    >>> round(model.total_mass, 6), model.n
-    (68.44, 15)
-    >>> from biodyn_ctrl.dynamics.modes.modal import damped_modes
-    >>> round(float(damped_modes(model).damping_ratios[0]), 3)
-    0.474
-    """
-    data = calibration_data()
-    model = calibration_build(data.fitted["elastic_modulus"], data.fitted["damping_ratio"], subject)
-    model.name = f"calibrated standing model ({model.subject.name})"
-    model.source = _citation(data)
-    model.metadata = {
-        **model.metadata,
-        "calibration": {
-            "file": CALIBRATION_FILE,
-            "parameters": dict(data.fitted),
-            "standard_errors": dict(data.standard_errors),
-            "targets": {"peak_frequency_hz": data.peak_hz, "damping_ratio": data.damping_ratio},
-            "target_is": "a curve built from stated summary numbers, not measured data",
-        },
-    }
-    return model
