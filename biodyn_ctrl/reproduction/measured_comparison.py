@@ -52,7 +52,7 @@ __all__ = [
 COMPARED = {
     "standing": "the thesis's equations (standing_model(): Table 4.1 through eqs. 4.2-5.2)",
     "thesis": "the thesis's matrices as published (Tables 4.4, 4.5, 5.6)",
-    "calibrated": "calibrated_model(): stiffness and damping fitted to the stated 5.5 Hz and ζ = 0.475",
+    "calibrated": "calibrated_model(): stiffness fitted to the stated 5-6 Hz, dashpots by tissue group",
     "dri": "DRI spine model: a SEATED spine, per kg (its one mass stands for the head)",
 }
 
@@ -255,7 +255,7 @@ def comparison_table(models: dict | None = None, curves: dict | None = None) -> 
 SOURCES = {
     "standing": "the thesis's equations",
     "thesis": "the thesis's published matrices",
-    "calibrated": "fitted to 5.5 Hz (Matsumoto & Griffin 2002)\nand ζ = 0.475 of SEATED people (Fairley & Griffin 1989)",
+    "calibrated": "peak fitted to 5.5 Hz (Matsumoto & Griffin 2002);\ndashpots by tissue group, from the SEATED calibration",
     "dri": "a SEATED spine, per kg; its one mass stands\nfor the head (Brammer & Peterson 2009)",
 }
 
@@ -316,8 +316,8 @@ def comparison_lines(table: pd.DataFrame, figure: str | None, table_files: str) 
         f"and a peak of the absorbed power between {p_low:g} and {p_high:g} Hz ({stated['absorbed_power_band_source']}, "
         "standing on a vibration-training machine, shaded).",
         "",
-        "The calibration target is a curve *built from stated numbers* (5.5 Hz, ζ = 0.475 of seated people), not a "
-        "measurement. `dri` is a seated spine model per kg, shown for scale only.",
+        "`calibrated` is fitted to the band alone (its damping is the calibrated seated body's); `dri` is a seated "
+        "spine model per kg, shown for scale only.",
         "",
     ]
     if figure:
@@ -344,7 +344,8 @@ def comparison_lines(table: pd.DataFrame, figure: str | None, table_files: str) 
             "Hz (a heavily damped apparent mass peaks below its natural frequency)."
         )
         items.append(
-            "* It is calibrated to these two numbers only: its head transmissibility "
+            "* It is calibrated to the band only: the height of its peak and its damping come from the seated "
+            "calibration's tissues; its head transmissibility "
             f"({cal['head-transmissibility peak (1)']:.3g} at {cal['head-transmissibility peak (Hz)']:.3g} Hz) "
             "and its absorbed power, which has "
             + ("no maximum" if cal["absorbed-power maxima in the stated band (Hz)"] == "none" else "a maximum")

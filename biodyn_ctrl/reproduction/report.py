@@ -17,7 +17,8 @@
   durations exceed the action level;
 * how the models compare with measurements -- the computed, published and calibrated models
   (and the seated DRI spine model) over what published studies state
-  (:mod:`biodyn_ctrl.reproduction.measured_comparison`);
+  (:mod:`biodyn_ctrl.reproduction.measured_comparison`), and the calibrated seated and standing
+  bodies over their measured curves (:mod:`biodyn_ctrl.reproduction.calibrated_comparison`);
 * ``index.md`` linking all of it.
 
 The computing lives in :mod:`biodyn_ctrl.reproduction.response_tables`, :mod:`biodyn_ctrl.reproduction.damping_tables`
@@ -416,19 +417,32 @@ def _measured_section(write: _Writer, computed, fmt: str) -> list[str]:
         curve_labels,
         stated_values,
     )
-    from biodyn_ctrl.studies.calibration import calibration_target
 
     models = comparison_models(computed.subject)
     curves = comparison_curves(models)
     table = comparison_table(models, curves)
     write.table("measured_comparison", table, index=False)
-    f = np.geomspace(0.5, 40.0, 400)
     name = f"figures/measured_comparison.{fmt}"
-    write.figure(
-        name,
-        lambda p: plot_measured_comparison(
-            curves, stated_values(), labels=curve_labels(table), target=(f, np.abs(calibration_target(f))), path=p
-        ),
-    )
+    write.figure(name, lambda p: plot_measured_comparison(curves, stated_values(), labels=curve_labels(table), path=p))
     files = " · ".join(f"[{n}]({n})" for n in ("measured_comparison.csv", "measured_comparison.md"))
-    return comparison_lines(table, name, files)
+    return comparison_lines(table, name, files) + _calibrated_section(write, computed, fmt)
+
+
+def _calibrated_section(write: _Writer, computed, fmt: str) -> list[str]:
+    """The two calibrated bodies over their measured curves: table, figure and the index's section."""
+    from biodyn_ctrl.plots.comparison_plots import plot_calibrated_comparison
+    from biodyn_ctrl.reproduction.calibrated_comparison import (
+        calibrated_bodies,
+        calibrated_curves,
+        calibrated_lines,
+        calibrated_table,
+        stated_checks,
+    )
+
+    bodies = calibrated_bodies(computed.subject)
+    table = calibrated_table(bodies)
+    write.table("calibrated_comparison", table, index=False)
+    name = f"figures/calibrated_comparison.{fmt}"
+    write.figure(name, lambda p: plot_calibrated_comparison(calibrated_curves(bodies), stated_checks(), path=p))
+    files = " · ".join(f"[{n}]({n})" for n in ("calibrated_comparison.csv", "calibrated_comparison.md"))
+    return calibrated_lines(table, name, files)

@@ -8,7 +8,8 @@ import pytest
 from matplotlib.patches import Polygon
 
 from biodyn_ctrl import BiodynError
-from biodyn_ctrl.plots.comparison_plots import plot_measured_comparison
+from biodyn_ctrl.plots.comparison_plots import plot_calibrated_comparison, plot_measured_comparison
+from biodyn_ctrl.reproduction import calibrated_comparison as cc
 from biodyn_ctrl.reproduction import measured_comparison as mc
 
 
@@ -18,10 +19,7 @@ def drawn(tmp_path_factory):
     curves = mc.comparison_curves(models, points=200)
     table = mc.comparison_table(models, curves)
     path = tmp_path_factory.mktemp("fig") / "comparison.png"
-    f = np.geomspace(0.5, 40.0, 100)
-    fig = plot_measured_comparison(
-        curves, mc.stated_values(), labels=mc.curve_labels(table), target=(f, np.abs(np.ones_like(f))), path=path
-    )
+    fig = plot_measured_comparison(curves, mc.stated_values(), labels=mc.curve_labels(table), path=path)
     return fig, path, curves
 
 
@@ -65,7 +63,6 @@ def test_stated_values_are_drawn_where_stated(drawn):
     texts = _legend_texts(fig)
     for source in ("Matsumoto & Griffin 2002", "Garg & Ross 1976", "Nawayseh & Hamdan 2020"):
         assert any(source in t for t in texts), source
-    assert any("not measured" in t for t in texts)
 
 
 def test_every_model_in_every_panel_labelled_with_its_source(drawn):
@@ -87,3 +84,25 @@ def test_bad_input():
     good = {"m": pd.DataFrame({c: [1.0, 2.0] for c in mc.CURVE_COLUMNS}, index=[1.0, 2.0])}
     with pytest.raises(BiodynError):
         plot_measured_comparison(good, stated, path="figure.jpg")
+
+
+def test_calibrated_figure_draws_each_body_over_its_data(tmp_path):
+    """Six panels on linear axes; each measured curve and each model curve where it belongs; the checks marked."""
+    curves, checks = cc.calibrated_curves(points=120), cc.stated_checks()
+    path = tmp_path / "calibrated.png"
+    fig = plot_calibrated_comparison(curves, checks, path=path)
+    assert path.read_bytes()[:4] == b"\x89PNG"
+    assert len(fig.axes) == 6
+    assert all(ax.get_xscale() == "linear" and ax.get_yscale() == "linear" for ax in fig.axes)
+    assert [ax.get_ylabel() for ax in fig.axes] == ["modulus (1)"] * 3 + ["phase (deg)"] * 3
+    head, seat = fig.axes[0], fig.axes[1]
+    labels = [line.get_label() for line in head.get_lines()]
+    assert labels == ["ISO 5982:2001 mean (Annex C)", "calibrated seated body"]
+    np.testing.assert_allclose(head.get_lines()[0].get_ydata(), np.abs(curves["iso5982"]))
+    assert any(line.get_label().startswith("ISO 5982 peak 1.50 at 4 Hz") for line in seat.get_lines())
+    band = fig.axes[2].patches[0]
+    xs = band.get_xy()[:, 0] if isinstance(band, Polygon) else [band.get_x(), band.get_x() + band.get_width()]
+    assert (min(xs), max(xs)) == pytest.approx(checks["standing_band_hz"])
+    assert head.get_ylim()[1] >= np.abs(curves["iso5982"]).max() + 0.05  # the peak and its tolerance band show
+    with pytest.raises(BiodynError, match="missing"):
+        plot_calibrated_comparison({"freqs_hz": [1.0]}, checks)

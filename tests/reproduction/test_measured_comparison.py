@@ -64,9 +64,9 @@ def test_what_the_docs_state(compared):
     assert 5.0 < table.loc["thesis", "apparent-mass peak (Hz)"] < 6.0
     cal = table.loc["calibrated"]
     assert 5.49 < cal["apparent-mass peak (Hz)"] < 5.51 and cal["apparent-mass peak, normalised (1)"] == pytest.approx(
-        1.44, abs=0.005
+        1.471, abs=0.005
     )
-    assert cal["damping ratio of the fundamental"] == pytest.approx(0.4744, abs=1e-4)
+    assert cal["damping ratio of the fundamental"] == pytest.approx(0.450, abs=5e-4)
     assert cal["absorbed-power maxima in the stated band (Hz)"] == "none"
     assert table.loc["thesis", "absorbed-power maxima in the stated band (Hz)"] == "21.6"
     assert table.loc["dri", "fundamental (Hz)"] == pytest.approx(52.90 / (2 * np.pi), rel=1e-9)
@@ -121,7 +121,7 @@ def test_the_section_quotes_the_table(compared):
     lines = mc.comparison_lines(table.reset_index(), "figures/x.png", "[a](a)")
     text = "\n".join(lines)
     assert lines[0] == "## How the models compare with measurements" and "![" in text and "Files: [a](a)" in text
-    assert "not a measurement" in text and "seated" in text
+    assert "fitted to the band alone" in text and "seated" in text
     assert f"{table.loc['calibrated', 'apparent-mass peak (Hz)']:.3g} Hz" in text
     labels = mc.curve_labels(table.reset_index())
     assert set(labels) == set(mc.COMPARED) and "SEATED" in labels["calibrated"] and "SEATED" in labels["dri"]
@@ -138,38 +138,29 @@ def test_docs_page_quotes_the_computed_numbers(compared):
     """docs/measurements.md states numbers in prose and tables; each is the computed one, as printed."""
     from pathlib import Path
 
-    from biodyn_ctrl.studies.calibration import calibration_data, target_natural_frequency
+    from biodyn_ctrl.studies.calibration import standing_calibration_data
+    from biodyn_ctrl.studies.seated_calibration import seated_calibration_data
 
     page = (Path(__file__).resolve().parents[2] / "docs" / "measurements.md").read_text(encoding="utf-8")
     models, _, table = compared
-    data = calibration_data()
     cal, sta, the = table.loc["calibrated"], table.loc["standing"], table.loc["thesis"]
-    thesis_e = bd.standing_model().parameters.modulus()
-    from biodyn_ctrl.studies.calibration import calibration_target
-
-    f = np.arange(4.0, 7.0, 1e-4)
-    target = np.abs(calibration_target(f))
-    top = f[target >= (1 - data.residual_rms) * target.max()]
+    standing, seated = standing_calibration_data().fitted, seated_calibration_data().fitted
+    factor = standing["stiffness_factor"]
+    modes = bd.damped_modes(models["calibrated"])
+    second = [f for f, k in zip(modes.natural_frequencies_hz, modes.kinds) if k == "oscillatory"][1]
     quoted = [
-        f"{data.fitted['elastic_modulus'] / 1e6:.2f} MPa ± {data.standard_errors['elastic_modulus'] / 1e6:.4f} MPa",
-        f"{data.fitted['elastic_modulus'] / thesis_e:.2f} times the thesis's {thesis_e / 1e6:.3f} MPa",
-        f"{data.fitted['damping_ratio']:.4f} ± {data.standard_errors['damping_ratio']:.4f}",
-        f"{100 * data.residual_rms:.2f} % r.m.s.",
-        f"{data.evaluations} evaluations",
-        f"{cal['apparent-mass peak (Hz)']:.3f} Hz (stated band 5–6 Hz), {cal['apparent-mass peak (kg)']:.2f} kg = "
-        f"{cal['apparent-mass peak, normalised (1)']:.3f} × 68.44 kg",
-        f"{cal['fundamental (Hz)']:.3f} Hz (`control.damp` of the state space), ζ = "
-        f"{cal['damping ratio of the fundamental']:.4f}",
-        f"peak {cal['head-transmissibility peak (1)']:.3f} at {cal['head-transmissibility peak (Hz)']:.3f} Hz",
-        f"μ = {data.sprung_fraction:.4f}",
-        f"f0 = {data.natural_frequency_hz:.3f} Hz",
-        f"at {5.5 / target_natural_frequency(5.5, 0.475, 1.0):.3f} f0",
-        f"the second\n  at {bd.natural_frequencies(models['calibrated'])[1]:.1f} Hz",
-        f"{top[0]:.2f}–{top[-1]:.2f} Hz",
+        f"**λ = {factor:.2f}** (E = {factor * seated['elastic_modulus'] / 1e6:.2f} MPa, the arms "
+        f"{factor * seated['arm_modulus'] / 1e6:.2f} MPa)",
+        f"5–6 Hz for λ from {standing['factor_band'][0]:.2f} to {standing['factor_band'][1]:.2f}",
+        f"**{cal['apparent-mass peak (Hz)']:.3f} Hz with {cal['apparent-mass peak (kg)']:.2f} kg, "
+        f"{cal['apparent-mass peak, normalised (1)']:.3f} times**",
+        f"the fundamental is {cal['fundamental (Hz)']:.3f} Hz with ζ = {cal['damping ratio of the fundamental']:.3f}",
+        f"the next oscillatory mode {second:.2f} Hz",
         f"`standing` peaks at {sta['apparent-mass peak (Hz)']:.3f} Hz",
         f"at {sta['apparent-mass peak, normalised (1)']:.0f} times its",
         f"at {the['apparent-mass peak (Hz)']:.3f} Hz and {the['apparent-mass peak, normalised (1)']:.2f} times",
-        f"peaks at {cal['apparent-mass peak (Hz)']:.3f} Hz and {cal['apparent-mass peak, normalised (1)']:.2f} times",
+        f"`calibrated` peaks at {cal['apparent-mass peak (Hz)']:.3f} Hz and "
+        f"{cal['apparent-mass peak, normalised (1)']:.2f} times",
         f"one at {the['head-transmissibility maxima (Hz)'].split(',')[0]} Hz",
         f"{cal['head-transmissibility peak (1)']:.2f} at {cal['head-transmissibility peak (Hz)']:.2f} Hz",
         f"`thesis` has one at {the['absorbed-power maxima in the stated band (Hz)']} Hz",

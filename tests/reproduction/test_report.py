@@ -21,7 +21,7 @@ TABLES = (
     + [f"table_7_5_whole_body_{m}" for m in ("computed", "published")]
     + ["table_7_5_consistency"]
     + [f"comfort_action_level_{m}" for m in ("computed", "published")]
-    + ["measured_comparison"]
+    + ["measured_comparison", "calibrated_comparison"]
 )
 FIGURES = [f"figures/fig_7_{i:02d}_{kind}.png" for i, (_, _, kind, _) in enumerate(SEGMENT_COLUMNS, start=1)] + [
     "figures/fig_7_11_half_power.png",
@@ -30,6 +30,7 @@ FIGURES = [f"figures/fig_7_{i:02d}_{kind}.png" for i, (_, _, kind, _) in enumera
     "figures/bode_a_head_computed.png",
     "figures/bode_a_head_published.png",
     "figures/measured_comparison.png",
+    "figures/calibrated_comparison.png",
 ]
 
 
@@ -118,13 +119,28 @@ def test_comparison_with_measurements_section(report):
     out, files, _ = report
     text = (out / "index.md").read_text(encoding="utf-8")
     section = text[text.index("## How the models compare with measurements") : text.index("## All files")]
-    assert "](figures/measured_comparison.png)" in section and "not a measurement" in section
+    assert "](figures/measured_comparison.png)" in section and "fitted to the band alone" in section
     for source in ("Matsumoto & Griffin 2002", "Garg & Ross 1976", "Nawayseh & Hamdan 2020"):
         assert source in section, source
     table = pd.read_csv(out / "measured_comparison.csv")
     assert table["model"].tolist() == ["standing", "thesis", "calibrated", "dri"]
     peaks = table.set_index("model")["apparent-mass peak (Hz)"]
     assert 5.0 < peaks["calibrated"] < 6.0 and peaks["standing"] == pytest.approx(2.087, abs=1e-3)
+
+
+@pytest.mark.slow
+def test_calibrated_bodies_section(report):
+    """The calibrated seated and standing bodies over their data: the figure, the table and its misfits."""
+    out, _, _ = report
+    text = (out / "index.md").read_text(encoding="utf-8")
+    section = text[text.index("## The calibrated bodies against their data") : text.index("## All files")]
+    assert "](figures/calibrated_comparison.png)" in section and "ISO 5982" in section
+    assert (out / "figures" / "calibrated_comparison.png").read_bytes()[:4] == b"\x89PNG"
+    table = pd.read_csv(out / "calibrated_comparison.csv").set_index("curve")
+    head = table.loc["seat-to-head transmissibility"]
+    assert head["largest misfit (1)"] <= 0.05 and head["r.m.s. phase misfit (deg)"] < 2.5
+    assert f"largest {head['largest misfit (1)']:.3f}" in section
+    assert table.loc["normalised apparent mass", "body"] == "standing"
 
 
 @pytest.mark.slow
