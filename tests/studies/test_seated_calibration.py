@@ -192,3 +192,29 @@ def test_inconsistent_seated_measurements_are_refused_before_any_work():
         child.replace(seated_height=1.25)  # above its standing height, 1.20 m
     with pytest.raises(BiodynError, match="knee_height_seated .* must be below seated_height"):
         bd.Subject.us_male_50th().replace(seated_height=0.50)  # below the seated knee height, 0.5314 m
+
+
+def test_docs_quote_the_stored_calibration():
+    """docs/measurements.md states the fitted values, their standard errors and the weighting study as stored."""
+    from pathlib import Path
+
+    page = (Path(__file__).resolve().parents[2] / "docs" / "measurements.md").read_text(encoding="utf-8")
+    data = sc.seated_calibration_data()
+    fitted, errors = data.fitted, data.standard_errors
+    thesis = bd.SegmentParameters().modulus()
+    quoted = [
+        f"{fitted['elastic_modulus'] / 1e6:.3f} MPa ({fitted['elastic_modulus'] / thesis:.2f} × the thesis's "
+        f"{thesis / 1e6:.3f} MPa) | {errors['elastic_modulus'] / 1e6:.3f} MPa",
+        f"{fitted['arm_modulus'] / 1e6:.3f} MPa ({fitted['arm_modulus'] / thesis:.2f} × the thesis's) | "
+        f"{errors['arm_modulus'] / 1e6:.3f} MPa",
+        f"| {fitted['tissue_damping_ratio']:.3f} | {errors['tissue_damping_ratio']:.4f} |",
+        f"| {fitted['arm_damping_ratio']:.3f} | {errors['arm_damping_ratio']:.3f} |",
+        f"| {fitted['sprung_fraction']:.3f} | {errors['sprung_fraction']:.4f} |",
+        f"{100 * data.residual_rms['seat_to_head_transmissibility']:.1f} % to the transmissibility, "
+        f"{100 * data.residual_rms['seat_apparent_mass']:.1f} % to the apparent mass",
+    ]
+    for row in data.misfit_by_weight:
+        quoted.append(f"{row['seat_to_head_largest']:.4f} / {row['seat_to_head_rms']:.4f}")
+        quoted.append(f"{row['seat_apparent_mass_rms']:.4f} |")
+    missing = [q for q in quoted if q not in page]
+    assert not missing, missing
