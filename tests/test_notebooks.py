@@ -26,6 +26,7 @@ EXPECTED = (
     "05_your_own_subject",
     "06_isolating_a_standing_worker",
     "07_fitting_a_model",
+    "08_seated_body_on_a_suspension_seat",
 )
 # [text](target) in Markdown, target without spaces
 LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
@@ -40,7 +41,7 @@ def _source(cell: dict) -> str:
     return "".join(source) if isinstance(source, list) else source
 
 
-def test_the_seven_notebooks_are_there():
+def test_the_eight_notebooks_are_there():
     assert tuple(path.stem for path in NOTEBOOKS) == EXPECTED
 
 
