@@ -183,7 +183,7 @@ def support_names(model) -> tuple[list[str], list[str]]:
     --------
     >>> from biodyn_ctrl.body.seated import seated_model
     >>> support_names(seated_model(footrest="separate"))
-    (['footrest', 'seat'], ['footrest'])
+    (['seat', 'footrest'], ['footrest'])
     """
     metadata = getattr(model, "metadata", None) or {}
     supports = metadata.get("supports") or {}

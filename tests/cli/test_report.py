@@ -61,7 +61,7 @@ def test_cli_writes_the_report(tmp_path, capsys):
     out = tmp_path / "rep"
     assert main(["report", "--out", str(out), "--fmax", "10", "--step", "1", "--format", "svg"]) == 0
     captured = capsys.readouterr()
-    assert captured.out.startswith("wrote 46 files to") and "index.md" in captured.out
+    assert captured.out.startswith("wrote 49 files to") and "index.md" in captured.out  # with the calibrated bodies: 3
     assert captured.err.splitlines() == [f"[{i}/10] {s}..." for i, s in enumerate(REPORT_STEPS, start=1)]
     assert (out / "index.md").is_file() and (out / "figures" / "fig_7_01_head.svg").is_file()
     assert (out / "table_7_2_feet_computed.csv").read_text().count("\n") == 12  # header + 0..10 Hz
