@@ -3,7 +3,7 @@
 BS 6841:1987 (thesis section 2.4.2) uses a fourth-power time dependency: vibration dose values
 (VDV, m/s^1.75) above about 15 m/s^1.75 "will usually cause severe discomfort", the *action
 level*. For a steady motion of frequency-weighted r.m.s. magnitude ``a_w`` lasting ``T`` seconds
-the standard's estimated VDV is
+the standard's estimated VDV (:func:`biodyn_ctrl.exposure.criteria.estimated_vdv`) is
 
     eVDV = 1.4 * a_w * T**0.25           (m/s^1.75; crest factor below about 6)
 
@@ -37,7 +37,6 @@ __all__ = [
     "EVDV_FACTOR",
     "FIG_2_3_DURATIONS",
     "duration_label",
-    "estimated_vdv",
     "action_level_rms",
     "wb_magnitude",
     "action_level_curves",
@@ -92,39 +91,6 @@ def duration_label(seconds: float) -> str:
         if t >= size:
             return f"{t / size:g} {unit}"
     return f"{t:g} s"
-
-
-def estimated_vdv(a_w_rms, duration_s):
-    """Estimated vibration dose value of BS 6841, ``eVDV = 1.4 a_w T^(1/4)``.
-
-    :func:`biodyn_ctrl.exposure.criteria.estimated_vdv` with this module's argument names; durations
-    must be positive here.
-
-    Parameters
-    ----------
-    a_w_rms : float or array_like
-        Frequency-weighted r.m.s. acceleration in m/s^2 (non-negative).
-    duration_s : float or array_like
-        Exposure duration in s (positive); broadcast against ``a_w_rms``.
-
-    Returns
-    -------
-    float or numpy.ndarray
-        eVDV in m/s^1.75.
-
-    Raises
-    ------
-    BiodynError
-        If an acceleration is negative or not finite, or a duration not positive.
-
-    Examples
-    --------
-    >>> round(estimated_vdv(1.0, 3600.0), 3)      # 1 m/s^2 r.m.s. for an hour
-    10.844
-    """
-    a = positive_array("a_w_rms", a_w_rms, "m/s^2", allow_zero=True)
-    t = _positive_array("duration_s", duration_s, "s")
-    return _exposure.estimated_vdv(a, t)
 
 
 def action_level_rms(duration_s, *, vdv: float = ACTION_LEVEL_VDV):
@@ -334,7 +300,7 @@ def comfort_assessment(
             "a_rms": a_rms,
             "wb": weights,
             "a_w_rms": a_w,
-            "evdv": estimated_vdv(a_w, duration_s),
+            "evdv": _exposure.estimated_vdv(a_w, duration_s),  # BS 6841's eVDV (duration checked above)
             "action_level_rms": limit,
             "ratio": a_rms / limit,
             "below_action_level": a_rms < limit,

@@ -25,7 +25,7 @@ import numpy as np
 from biodyn_ctrl.body.anthropometry import Subject
 from biodyn_ctrl.body.segments import SEGMENT_KINDS, SegmentParameters, segment_properties
 from biodyn_ctrl.body.stacks.distributions import AnthropometricDistribution, LogNormal, Uniform, draw_parameter
-from biodyn_ctrl.body.stacks.standing_stacks import mirror_bases, standing_stack
+from biodyn_ctrl.body.stacks.standing_stacks import checked_mirror_bases, standing_stack
 from biodyn_ctrl.body.stacks.subject_batches import MASS_COLUMN, MEASUREMENT_COLUMNS, SubjectBatch
 from biodyn_ctrl.body.standing import DOFS, STIFFNESS_RULES
 from biodyn_ctrl.dynamics.modes.stacked_modes import stacked_modes
@@ -159,7 +159,7 @@ def _chunk(study: _Study, rows: tuple[int, int], seed: np.random.SeedSequence):
     batch = study.distribution.draw(count, rng) if study.subjects is None else study.subjects.take(slice(start, stop))
     drawn = {name: draw_parameter(value, rng, count) for name, value in sorted(study.parameters.items())}
     stack = standing_stack(batch, SegmentParameters(geometry=study.geometry, **drawn), study.stiffness_rule)
-    symmetric, antisymmetric = mirror_bases(stack.dofs)
+    symmetric, antisymmetric = checked_mirror_bases(stack.dofs)
     modes = stacked_modes(stack.masses, stack.K, stack.C, blocks=[symmetric, antisymmetric], vectors=[True, False])
     _, ratios, overdamped = modes.damping()
     am_peak, am_freq = response_peaks(apparent_mass_response(modes), study.band_hz)

@@ -22,7 +22,7 @@ from biodyn_ctrl import BiodynError, LumpedModel
 from biodyn_ctrl.body.model_files import write_model
 from biodyn_ctrl.body.normal_modes import effective_modal_mass, natural_frequencies
 from biodyn_ctrl.dynamics.files.tf_files import export_csv, export_json, export_mat
-from biodyn_ctrl.dynamics.files.tf_readback import read_csv, read_json, read_mat
+from biodyn_ctrl.dynamics.files.tf_readback import read_json, read_mat, read_response_csv
 from biodyn_ctrl.dynamics.frequency_domain.biodynamic import apparent_mass, transmissibility
 from biodyn_ctrl.dynamics.frequency_domain.responses import matrix_inverse_response, statespace_response
 from biodyn_ctrl.dynamics.systems import to_statespace
@@ -192,7 +192,7 @@ def test_transfer_function_files_read_back_exactly(tmp_path_factory, model):
         assert back.input_labels == system.input_labels and back.output_labels == system.output_labels
         channels = reader(path, channels=True)
         assert set(channels) == {(i, o) for i in system.input_labels for o in system.output_labels}
-    frd = read_csv(csv_file)
+    frd = read_response_csv(csv_file)
     omega = frd.frequency
     expected = statespace_response(system, omega / (2 * np.pi), algorithm="solve").response  # (f, out, in)
     np.testing.assert_allclose(np.moveaxis(frd.frdata, -1, 0), expected, rtol=1e-9)

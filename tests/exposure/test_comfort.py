@@ -15,9 +15,9 @@ from biodyn_ctrl.exposure.comfort import (
     action_level_rms,
     comfort_assessment,
     duration_label,
-    estimated_vdv,
     wb_magnitude,
 )
+from biodyn_ctrl.exposure.criteria import estimated_vdv
 from biodyn_ctrl.plots.comfort_chart import plot_comfort_chart
 
 ONE_HOUR_BY_HAND = 15.0 / (1.4 * 3600.0**0.25)  # = 15 / (1.4 * 7.7460) = 1.38321 m/s^2
@@ -110,7 +110,7 @@ def test_comfort_assessment_columns_and_verdict():
         (lambda: wb_magnitude([0.0, 1.0]), "freqs_hz"),
         (lambda: wb_magnitude([1.0], method="table"), "method"),
         (lambda: action_level_curves([1.0], {"bad": np.nan}), "durations_s['bad']"),
-        (lambda: estimated_vdv(-1.0, 60.0), "a_w_rms"),
+        (lambda: estimated_vdv(-1.0, 60.0), "a_rms"),
         (lambda: comfort_assessment([1.0, 2.0], [1.0], 60.0), "acceleration"),
         (lambda: comfort_assessment([1.0], [-1.0], 60.0), "acceleration"),
         (lambda: comfort_assessment([1.0], [1.0], [60.0, 120.0]), "duration_s"),

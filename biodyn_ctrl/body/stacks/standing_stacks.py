@@ -9,7 +9,7 @@ assembled as ``K = Σ_e k_e b_e b_eᵀ`` with ``b_e`` the incidence vector of el
 (``+1`` at one end, ``−1`` at the other, nothing at the ground), which is what
 :class:`~biodyn_ctrl.body.network.LumpedModel` does element by element.
 
-The body is left/right symmetric, so :func:`mirror_bases` splits its motions into
+The body is left/right symmetric, so :func:`checked_mirror_bases` splits its motions into
 symmetric ones (both sides alike, 10 coordinates) and antisymmetric ones (5): the matrices
 are block-diagonal in that basis and the eigenproblems are solved on the two small blocks.
 """
@@ -20,14 +20,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from biodyn_ctrl.body.mirror import mirror_bases as named_mirror_bases
+from biodyn_ctrl.body.mirror import mirror_bases
 from biodyn_ctrl.body.network import GROUND
 from biodyn_ctrl.body.segments import SegmentParameters, segment_properties
 from biodyn_ctrl.body.stacks.subject_batches import SubjectBatch
 from biodyn_ctrl.body.standing import CONNECTIONS, DOF_KIND, DOFS, connection_values
 from biodyn_ctrl.errors import BiodynError
 
-__all__ = ["StandingStack", "standing_stack", "element_templates", "mirror_bases"]
+__all__ = ["StandingStack", "standing_stack", "element_templates", "checked_mirror_bases"]
 
 
 def element_templates(dofs=DOFS, connections=CONNECTIONS) -> np.ndarray:
@@ -48,8 +48,11 @@ def element_templates(dofs=DOFS, connections=CONNECTIONS) -> np.ndarray:
     return incidence[:, :, None] * incidence[:, None, :]
 
 
-def mirror_bases(dofs=DOFS) -> tuple[np.ndarray, np.ndarray]:
-    """Orthonormal bases of the symmetric and antisymmetric motions of a left/right body.
+def checked_mirror_bases(dofs=DOFS) -> tuple[np.ndarray, np.ndarray]:
+    """Orthonormal bases of the symmetric and antisymmetric motions of a left/right body, refused if it has none.
+
+    :func:`biodyn_ctrl.body.mirror.mirror_bases`, which returns None for names without a mirror
+    map, with that case refused: the stacks of standing bodies need the split.
 
     A dof ``right_x`` pairs with ``left_x``; the others lie on the centre line. The symmetric
     basis has a column per centre dof and ``(e_right + e_left)/√2`` per pair; the
@@ -68,11 +71,11 @@ def mirror_bases(dofs=DOFS) -> tuple[np.ndarray, np.ndarray]:
 
     Examples
     --------
-    >>> sym, anti = mirror_bases(("trunk", "right_leg", "left_leg"))
+    >>> sym, anti = checked_mirror_bases(("trunk", "right_leg", "left_leg"))
     >>> sym.shape, anti.shape, bool(np.allclose(sym.T @ anti, 0))
     ((3, 2), (3, 1), True)
     """
-    bases = named_mirror_bases(dofs)
+    bases = mirror_bases(dofs)
     if bases is None:
         raise BiodynError("dofs", list(dofs), "have a right_/left_ dof without its partner: no left/right mirror")
     return bases

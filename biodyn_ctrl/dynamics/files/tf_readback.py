@@ -35,7 +35,7 @@ from biodyn_ctrl.errors import InputFileError
 from biodyn_ctrl.mapping_files import parse_mapping
 from biodyn_ctrl.validation import MAX_FREQUENCIES
 
-__all__ = ["FORMAT", "VERSION", "read_json", "read_mat", "read_csv"]
+__all__ = ["FORMAT", "VERSION", "read_json", "read_mat", "read_response_csv"]
 
 #: The format marker and version a JSON export carries.
 FORMAT = "biodyn_ctrl transfer functions"
@@ -399,7 +399,7 @@ def _csv_header(path, header: list[str]) -> list[tuple[str, str, str]]:
     return channels
 
 
-def read_csv(path) -> control.FrequencyResponseData:
+def read_response_csv(path) -> control.FrequencyResponseData:
     """Read a file written by :func:`~biodyn_ctrl.dynamics.files.tf_files.export_csv` as a named frequency response.
 
     Parameters
@@ -424,7 +424,7 @@ def read_csv(path) -> control.FrequencyResponseData:
     >>> import tempfile, os
     >>> from biodyn_ctrl.dynamics.files.tf_files import export_csv
     >>> osc = control.ss([[-1.0]], [[1.0]], [[1.0]], [[0.0]], inputs=["F_m"], outputs=["x_m"])
-    >>> frd = read_csv(export_csv(osc, os.path.join(tempfile.mkdtemp(), "f.csv"), freqs_hz=[0.1, 1.0]))
+    >>> frd = read_response_csv(export_csv(osc, os.path.join(tempfile.mkdtemp(), "f.csv"), freqs_hz=[0.1, 1.0]))
     >>> frd.input_labels, bool(np.isclose(frd.frequency[0], 2 * np.pi * 0.1))
     (['F_m'], True)
     """

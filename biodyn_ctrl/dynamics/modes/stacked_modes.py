@@ -174,7 +174,7 @@ def stacked_modes(masses, K, C, *, blocks=None, vectors=None) -> StackedModes:
         ``(n, d, d)`` stiffness (N/m) and damping (N·s/m) matrices.
     blocks : list of array_like, optional
         Orthonormal bases ``(d, d_b)`` of invariant subspaces, together spanning all dofs
-        (see :func:`biodyn_ctrl.body.stacks.standing_stacks.mirror_bases`). Default: one block.
+        (see :func:`biodyn_ctrl.body.stacks.standing_stacks.checked_mirror_bases`). Default: one block.
         The basis acts on mass-normalised coordinates, so paired dofs must have equal masses.
     vectors : list of bool, optional
         For each block, whether to compute eigenvectors (for responses). Default: all.

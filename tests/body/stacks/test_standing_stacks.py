@@ -5,7 +5,7 @@ import pytest
 
 from biodyn_ctrl import Subject, standing_model
 from biodyn_ctrl.body.segments import SegmentParameters
-from biodyn_ctrl.body.stacks.standing_stacks import mirror_bases, standing_stack
+from biodyn_ctrl.body.stacks.standing_stacks import checked_mirror_bases, standing_stack
 from biodyn_ctrl.body.stacks.subject_batches import SubjectBatch
 from biodyn_ctrl.body.standing import DOFS
 
@@ -30,7 +30,7 @@ def test_stack_equals_models_built_one_by_one(rule):
 
 
 def test_mirror_bases_split_the_standing_body():
-    sym, anti = mirror_bases(DOFS)
+    sym, anti = checked_mirror_bases(DOFS)
     assert sym.shape == (15, 10) and anti.shape == (15, 5)
     full = np.hstack([sym, anti])
     np.testing.assert_allclose(full.T @ full, np.eye(15), atol=1e-15)

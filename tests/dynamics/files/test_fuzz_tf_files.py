@@ -23,7 +23,7 @@ from hypothesis import strategies as st
 
 from biodyn_ctrl import InputFileError, LumpedModel
 from biodyn_ctrl.dynamics.files.tf_files import export_csv, export_json, export_mat
-from biodyn_ctrl.dynamics.files.tf_readback import read_csv, read_json, read_mat
+from biodyn_ctrl.dynamics.files.tf_readback import read_json, read_mat, read_response_csv
 
 FUZZ = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
@@ -82,7 +82,7 @@ def test_damaged_bytes(exports, tmp_path_factory, mutations, time_limit, data, k
     path = tmp_path_factory.mktemp("b") / f"tf.{kind}"
     path.write_bytes(data.draw(mutations.of_bytes(exports[kind].read_bytes())))
     if kind == "csv":
-        _check(_read(read_csv, path, time_limit))
+        _check(_read(read_response_csv, path, time_limit))
     else:
         _check(_read(read_json if kind == "json" else read_mat, path, time_limit, channels=channels))
 
@@ -97,4 +97,4 @@ def test_damaged_csv_cells(exports, tmp_path_factory, time_limit, data):
         rows[r][c] = data.draw(st.sampled_from(["", "nan", "inf", "-1", "0", "1e400", "x", "1,2", '"', "Re x/y (m)"]))
     path = tmp_path_factory.mktemp("c") / "tf.csv"
     path.write_text("\n".join(",".join(row) for row in rows) + "\n")
-    _check(_read(read_csv, path, time_limit))
+    _check(_read(read_response_csv, path, time_limit))

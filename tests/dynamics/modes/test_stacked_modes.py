@@ -12,7 +12,7 @@ from biodyn_ctrl import (
     standing_model,
     transmissibility,
 )
-from biodyn_ctrl.body.stacks.standing_stacks import mirror_bases
+from biodyn_ctrl.body.stacks.standing_stacks import checked_mirror_bases
 from biodyn_ctrl.dynamics.modes.stacked_modes import group_poles, stacked_modes
 from biodyn_ctrl.dynamics.modes.stacked_responses import (
     apparent_mass_response,
@@ -86,7 +86,7 @@ def test_peaks_of_the_standing_model_on_a_fine_grid():
     """The peak found by golden-section search is the maximum of apparent_mass on a fine grid around it."""
     model = standing_model()
     masses, K, C = _stack([model])
-    sym, anti = mirror_bases(model.dofs)
+    sym, anti = checked_mirror_bases(model.dofs)
     modes = stacked_modes(masses, K, C, blocks=[sym, anti], vectors=[True, False])
     np.testing.assert_allclose(modes.natural_frequencies_hz[0], natural_frequencies(model), rtol=1e-12)
     peak, f_peak = response_peaks(apparent_mass_response(modes), (0.5, 80.0))
