@@ -1,11 +1,14 @@
 """The parts every lumped network is made of: the ground node, two-terminal elements, and what counts as a network.
 
 :class:`Element` is one spring or dashpot between two nodes; :data:`GROUND` is the fixed
-reference node (the floor, or the vibrating platform under base excitation). :func:`check_model`
-is the one test of "is this a mechanical network?" (masses, ``M``, ``K``, ``C``): it asks for
-the attributes a network has, not for a class, so the modules that read and write networks
+reference node (the floor, or the vibrating platform under base excitation). :func:`is_model`
+is the one test of "is this a mechanical network?" (masses, ``M``, ``K``, ``C``) and
+:func:`check_model` the one refusal of anything else: they ask for the attributes a network
+has, not for a class, so the modules that read and write networks
 (:mod:`~biodyn_ctrl.body.model_files`, :mod:`~biodyn_ctrl.body.damping_options`,
-:mod:`~biodyn_ctrl.body.normal_modes`) need not import :class:`~biodyn_ctrl.LumpedModel`.
+:mod:`~biodyn_ctrl.body.normal_modes`) need not import :class:`~biodyn_ctrl.LumpedModel`. A
+module that takes a network *or* a python-control system calls
+:func:`biodyn_ctrl.dynamics.systems.as_system` instead, which uses :func:`is_model`.
 """
 
 from __future__ import annotations
@@ -14,10 +17,13 @@ from dataclasses import dataclass
 
 from biodyn_ctrl.errors import BiodynError
 
-__all__ = ["GROUND", "Element", "check_model"]
+__all__ = ["GROUND", "NETWORK_ATTRIBUTES", "Element", "is_model", "check_model"]
 
 #: Name of the fixed reference node (the floor or the vibrating platform).
 GROUND = "ground"
+
+#: What a mechanical network offers: its dofs and masses, the matrices ``M``, ``K``, ``C`` and its force inputs.
+NETWORK_ATTRIBUTES = ("M", "K", "C", "dofs", "masses", "force_inputs")
 
 
 @dataclass(frozen=True)
@@ -40,6 +46,18 @@ class Element:
     label: str = ""
 
 
+def is_model(obj) -> bool:
+    """Whether ``obj`` is a mechanical network: it has every one of :data:`NETWORK_ATTRIBUTES`.
+
+    Examples
+    --------
+    >>> from biodyn_ctrl import LumpedModel
+    >>> is_model(LumpedModel({"m": 1.0}, [("m", "ground", 1.0)])), is_model("body.yaml")
+    (True, False)
+    """
+    return all(hasattr(obj, name) for name in NETWORK_ATTRIBUTES)
+
+
 def check_model(model, field: str = "model") -> None:
     """Refuse anything that is not a mechanical model (a LumpedModel: masses, ``M``, ``K``, ``C``).
 
@@ -55,7 +73,7 @@ def check_model(model, field: str = "model") -> None:
     ...
     biodyn_ctrl.errors.BiodynError: model = 'str': must be a biodyn_ctrl.LumpedModel (e.g. bd.standing_model()); read a model file with LumpedModel.from_file
     """
-    if not all(hasattr(model, name) for name in ("M", "K", "C", "dofs", "masses", "force_inputs")):
+    if not is_model(model):
         raise BiodynError(
             field,
             type(model).__name__,

@@ -483,7 +483,7 @@ class LumpedModel:
         return read_model(path, model_class=LumpedModel)
 
     # ------------------------------------------------------------------ analysis
-    def to_statespace(self, excitation: str = "force", **options):
+    def to_statespace(self, excitation: str | None = None, **options):
         """The model as a :class:`control.StateSpace`; see :func:`biodyn_ctrl.dynamics.systems.to_statespace`."""
         from biodyn_ctrl.dynamics.systems import to_statespace
 

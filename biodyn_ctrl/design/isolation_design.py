@@ -310,7 +310,7 @@ def _row(system, psd, target, stroke, u_name, weighting) -> dict:
 
 
 def active_isolation(
-    body,
+    model_or_system,
     support,
     method: str = "lqr",
     *,
@@ -330,7 +330,7 @@ def active_isolation(
 
     Parameters
     ----------
-    body : LumpedModel or control.StateSpace
+    model_or_system : LumpedModel or control.StateSpace
         The body (any model with an element to ``"ground"``, or a base-excited system).
     support : control.StateSpace
         An actuated support: :func:`~biodyn_ctrl.design.blocks.isolator` or
@@ -399,7 +399,7 @@ def active_isolation(
         raise BiodynError(
             "weighting", weighting, f"use a translational weighting, one of {[w for w in WEIGHTING_NAMES if w != 'We']}"
         )
-    plant = mount(body, support)
+    plant = mount(model_or_system, support)
     extra = [label for label in plant.input_labels if label != "a_floor"]
     if len(extra) != 1:
         raise BiodynError(
@@ -440,7 +440,7 @@ def active_isolation(
     supported = (
         abs(float(np.real(plant[plant.output_labels.index("F_floor"), 0].dcgain())))
         if "F_floor" in plant.output_labels
-        else float(getattr(body, "total_mass", 1.0))
+        else float(getattr(model_or_system, "total_mass", 1.0))
     )
     if force_weight is None:
         r = 0.1 / supported

@@ -16,8 +16,9 @@ from __future__ import annotations
 
 import control
 
+from biodyn_ctrl.body.elements import is_model
 from biodyn_ctrl.design.wiring import connect
-from biodyn_ctrl.dynamics.systems import system_name, to_statespace
+from biodyn_ctrl.dynamics.systems import as_system, system_name, to_statespace
 from biodyn_ctrl.errors import BiodynError
 
 __all__ = ["mount", "body_system"]
@@ -27,14 +28,15 @@ SUPPORT_INPUTS = ("a_floor", "F_base")
 SUPPORT_OUTPUTS = ("a_base",)
 
 
-def body_system(body) -> control.StateSpace:
+def body_system(model_or_system) -> control.StateSpace:
     """The base-excited body as a system: a model's ``to_statespace("base")``, or a system as it is.
 
     Parameters
     ----------
-    body : LumpedModel or control.StateSpace
+    model_or_system : LumpedModel or control.StateSpace
         A model (with an element to ``"ground"``), or a continuous-time system with input
-        ``a_base`` and output ``F_base`` (e.g. a reduced body, :func:`~biodyn_ctrl.design.reduction.reduce`).
+        ``a_base`` and output ``F_base`` (e.g. a reduced body, :func:`~biodyn_ctrl.design.reduction.reduce`),
+        through :func:`~biodyn_ctrl.dynamics.systems.as_system`.
 
     Returns
     -------
@@ -52,31 +54,30 @@ def body_system(body) -> control.StateSpace:
     >>> body_system(osc).input_labels
     ['a_base']
     """
-    if isinstance(body, control.StateSpace):
-        if body.isdtime(strict=True):
-            raise BiodynError("body", body.name, "must be a continuous-time system")
-        missing = [p for p in ("a_base",) if p not in body.input_labels] + [
-            p for p in ("F_base",) if p not in body.output_labels
-        ]
-        if missing or body.ninputs != 1:
-            raise BiodynError(
-                "body",
-                body.name,
-                f"a body system needs the single input a_base and an output F_base "
-                f"(missing {missing}); use model.to_statespace('base')",
-            )
-        return body
-    if hasattr(body, "dofs") and hasattr(body, "M"):
-        return to_statespace(body, "base")
-    raise BiodynError("body", type(body).__name__, "must be a LumpedModel or a control.StateSpace with input a_base")
+    if is_model(model_or_system):
+        return to_statespace(model_or_system, "base")
+    system = as_system(model_or_system, field="model_or_system")
+    if system.isdtime(strict=True):
+        raise BiodynError("model_or_system", system.name, "must be a continuous-time system")
+    missing = [p for p in ("a_base",) if p not in system.input_labels] + [
+        p for p in ("F_base",) if p not in system.output_labels
+    ]
+    if missing or system.ninputs != 1:
+        raise BiodynError(
+            "model_or_system",
+            system.name,
+            f"a body system needs the single input a_base and an output F_base "
+            f"(missing {missing}); use model.to_statespace('base')",
+        )
+    return system
 
 
-def mount(body, support, *, outputs=None, name: str | None = None) -> control.StateSpace:
+def mount(model_or_system, support, *, outputs=None, name: str | None = None) -> control.StateSpace:
     """The body on a support, as one system driven by the floor's acceleration.
 
     Parameters
     ----------
-    body : LumpedModel or control.StateSpace
+    model_or_system : LumpedModel or control.StateSpace
         The body: :func:`~biodyn_ctrl.standing_model`, a published or calibrated model, a model
         from a file, or a base-excited system (input ``a_base``, output ``F_base``).
     support : control.StateSpace
@@ -113,7 +114,7 @@ def mount(body, support, *, outputs=None, name: str | None = None) -> control.St
     >>> system.input_labels, round(float(system.dcgain()[system.output_labels.index("F_floor"), 0]), 9)
     (['a_floor'], 70.0)
     """
-    body_ss = body_system(body)
+    body_ss = body_system(model_or_system)
     if not isinstance(support, control.StateSpace) or support.isdtime(strict=True):
         raise BiodynError(
             "support",
@@ -137,7 +138,7 @@ def mount(body, support, *, outputs=None, name: str | None = None) -> control.St
     available = [*body_ss.output_labels, *support.output_labels]
     if outputs is None:
         outputs = available
-    body_name = body_ss.name if isinstance(body, control.StateSpace) else system_name(body)
+    body_name = system_name(model_or_system) if is_model(model_or_system) else body_ss.name
     return connect(
         [body_ss, support],
         inputs=["a_floor", *extra],

@@ -26,20 +26,37 @@ with displacement, velocity and acceleration observation blocks giving ``C`` and
 (the force a force plate under the feet reads, positive in compression when
 ``x`` points up), ``m_0`` the model's ``base_mass`` that moves with the platform (0 for
 most models); ``F_base / a_base`` is the apparent mass and tends to the total mass at 0 Hz. Time is in s, so the Laplace variable ``s`` is in rad/s.
+
+Which excitation a call means (:func:`infer_excitation`, the one rule of the package):
+an ``excitation`` given wins, and inputs of the other kind are refused; else the inputs
+named tell it (every ``F_…`` is ``"force"``, ``a_base`` is ``"base"``, a mix is refused);
+with no inputs named it is ``"base"`` -- the platform or seat under the body, which is what
+the standards (ISO 2631-1, ISO 10326-1, ISO 5982), measured data and most users deal with.
+The thesis's force load cases are asked for by naming them (``inputs="F_feet"``) or with
+``excitation="force"``.
+
+The model contract (:func:`as_system`, the one place that asks "what was I given?"):
+a :class:`~biodyn_ctrl.LumpedModel` (anything :func:`~biodyn_ctrl.body.elements.is_model`
+accepts), a python-control system, or any object with a ``to_statespace()`` method, made
+into a named :class:`control.StateSpace` with the inputs and outputs asked for.
 """
 
 from __future__ import annotations
 
+import inspect
 from collections.abc import Sequence
 
 import control
 import numpy as np
 
-from biodyn_ctrl.body.elements import check_model
+from biodyn_ctrl.body.elements import check_model, is_model
+from biodyn_ctrl.dynamics.excitation import EXCITATIONS, infer_excitation
 from biodyn_ctrl.errors import BiodynError, did_you_mean
 
 __all__ = [
     "EXCITATIONS",
+    "as_system",
+    "subsystem",
     "to_statespace",
     "signal_names",
     "signal_units",
@@ -49,8 +66,6 @@ __all__ = [
     "check_signal_name",
 ]
 
-#: The excitations :func:`to_statespace` accepts.
-EXCITATIONS = ("force", "base")
 
 _UNITS = {"x": "m", "z": "m", "v": "m/s", "zdot": "m/s", "a": "m/s^2", "F": "N"}
 
@@ -145,19 +160,149 @@ def check_signal_name(field: str, name: str) -> None:
         )
 
 
+def subsystem(system: control.StateSpace, inputs=None, outputs=None) -> control.StateSpace:
+    """The named inputs and outputs of a state-space system (all when None), names and states kept.
+
+    Parameters
+    ----------
+    system : control.StateSpace
+        Any system with named signals.
+    inputs, outputs : str or sequence of str, optional
+        Names to keep, in this order; default all.
+
+    Returns
+    -------
+    control.StateSpace
+        ``system`` itself when nothing is chosen, else a new system with the same states.
+
+    Raises
+    ------
+    BiodynError
+        For an unknown, repeated or empty choice (the message lists the valid names).
+
+    Examples
+    --------
+    >>> sys = control.ss([[-1.0]], [[1.0, 2.0]], [[1.0]], [[0.0, 0.0]], inputs=["u", "w"], outputs=["y"])
+    >>> subsystem(sys, "w").input_labels, float(subsystem(sys, "w").B[0, 0])
+    (['w'], 2.0)
+    """
+    if inputs is None and outputs is None:
+        return system
+    ins = select_names("inputs", inputs, list(system.input_labels), valid="the system's inputs are")
+    outs = select_names("outputs", outputs, list(system.output_labels), valid="the system's outputs are")
+    rows = [system.output_labels.index(name) for name in outs]
+    cols = [system.input_labels.index(name) for name in ins]
+    a, b, c, d = (np.asarray(m, dtype=float) for m in (system.A, system.B, system.C, system.D))
+    return control.ss(
+        a,
+        b[:, cols],
+        c[rows, :],
+        d[np.ix_(rows, cols)],
+        system.dt,
+        name=system.name,
+        states=list(system.state_labels),
+        inputs=ins,
+        outputs=outs,
+    )
+
+
+def _takes(method, name: str) -> bool:
+    """Whether a callable accepts the keyword ``name``."""
+    try:
+        parameters = inspect.signature(method).parameters.values()
+    except (TypeError, ValueError):  # no signature to read: call it without keywords
+        return False
+    return any(p.name == name or p.kind is inspect.Parameter.VAR_KEYWORD for p in parameters)
+
+
+def as_system(
+    model_or_system, *, excitation: str | None = None, inputs=None, outputs=None, field: str = "model_or_system"
+) -> control.StateSpace:
+    """The one model contract: a named :class:`control.StateSpace` from whatever the caller was given.
+
+    Parameters
+    ----------
+    model_or_system : LumpedModel, control.StateSpace, control.TransferFunction or object with to_statespace()
+        A mechanical network (anything :func:`~biodyn_ctrl.body.elements.is_model` accepts) is
+        made into state space by :func:`to_statespace`; a python-control system is taken as
+        it is (a transfer function as its state space, names kept); any other object with a
+        ``to_statespace()`` method is asked for its system (with ``excitation=`` when the
+        method takes it).
+    excitation : {"force", "base"}, optional
+        For a network: which system (:func:`infer_excitation`: the one given, else the one
+        ``inputs`` names, else ``"base"``). A python-control system has its own inputs, so it
+        is not used there.
+    inputs, outputs : str or sequence of str, optional
+        Signal names to keep, in this order; default all.
+    field : str
+        The caller's name of the argument, for the error message.
+
+    Returns
+    -------
+    control.StateSpace
+
+    Raises
+    ------
+    BiodynError
+        Naming ``field`` for anything that is none of these (a string, a number, a dict ...),
+        or a ``to_statespace()`` that returns no state-space system; as :func:`to_statespace`
+        and :func:`subsystem` for the excitation and the names.
+
+    Examples
+    --------
+    >>> from biodyn_ctrl import LumpedModel
+    >>> osc = LumpedModel({"m": 1.0}, [("m", "ground", 100.0)])
+    >>> as_system(osc).input_labels, as_system(osc, inputs="F_m", outputs="x_m").output_labels
+    (['a_base'], ['x_m'])
+    >>> as_system("body.yaml", field="model")
+    Traceback (most recent call last):
+    ...
+    biodyn_ctrl.errors.BiodynError: model = 'str': must be a LumpedModel (e.g. bd.standing_model(); a model file: LumpedModel.from_file), a python-control system (control.StateSpace) or an object with a to_statespace() method
+    """
+    if is_model(model_or_system):
+        return to_statespace(model_or_system, excitation, inputs=inputs, outputs=outputs)
+    if isinstance(model_or_system, control.TransferFunction):
+        model_or_system = control.ss(
+            model_or_system,
+            inputs=list(model_or_system.input_labels),
+            outputs=list(model_or_system.output_labels),
+            name=model_or_system.name,
+        )
+    if isinstance(model_or_system, control.StateSpace):
+        return subsystem(model_or_system, inputs, outputs)
+    method = getattr(model_or_system, "to_statespace", None)
+    if callable(method) and not isinstance(model_or_system, type):
+        options = {"excitation": infer_excitation(excitation, inputs)} if _takes(method, "excitation") else {}
+        system = method(**options)
+        if not isinstance(system, control.StateSpace):
+            raise BiodynError(
+                field,
+                type(model_or_system).__name__,
+                f"its to_statespace() returned {type(system).__name__}, not a control.StateSpace",
+            )
+        return subsystem(system, inputs, outputs)
+    raise BiodynError(
+        field,
+        type(model_or_system).__name__,
+        "must be a LumpedModel (e.g. bd.standing_model(); a model file: LumpedModel.from_file), a python-control "
+        "system (control.StateSpace) or an object with a to_statespace() method",
+    )
+
+
 def _has_ground(model) -> bool:
     return bool(np.any(model.ground_stiffness() > 0.0) or np.any(model.ground_damping() > 0.0))
 
 
-def signal_names(model, excitation: str = "force") -> dict[str, list[str]]:
+def signal_names(model, excitation: str | None = None) -> dict[str, list[str]]:
     """Names of the states, inputs and outputs :func:`to_statespace` would give.
 
     Parameters
     ----------
     model : LumpedModel
         The mechanical model.
-    excitation : {"force", "base"}
-        Force inputs at the masses, or acceleration of the ground platform.
+    excitation : {"force", "base"}, optional
+        Force inputs at the masses, or acceleration of the ground platform; default
+        ``"base"`` (:func:`infer_excitation`).
 
     Returns
     -------
@@ -177,6 +322,7 @@ def signal_names(model, excitation: str = "force") -> dict[str, list[str]]:
     ['a_m', 'z_m', 'F_base']
     """
     dofs = list(model.dofs)
+    excitation = infer_excitation(excitation)
     if excitation == "force":
         return {
             "states": [f"x_{d}" for d in dofs] + [f"v_{d}" for d in dofs],
@@ -255,16 +401,34 @@ def _select(field: str, wanted: Sequence[str] | str | None, available: list[str]
     return [available.index(name) for name in select_names(field, wanted, available)]
 
 
-def to_statespace(model, excitation: str = "force", *, inputs=None, outputs=None) -> control.StateSpace:
+def _refuse_outputs_of_the_other_excitation(model, excitation: str, outputs, available: list[str]) -> None:
+    """Say which excitation an output belongs to when it is not one of this excitation's."""
+    wanted = [outputs] if isinstance(outputs, str) else list(outputs) if isinstance(outputs, Sequence) else []
+    other = "base" if excitation == "force" else "force"
+    theirs = signal_names(model, other)["outputs"]
+    for name in wanted:
+        if name not in available and name in theirs:
+            fix = (
+                "name force inputs (inputs='F_feet') or give excitation='force'; with no inputs named, the platform "
+                "drives the body (base excitation: outputs a_, z_, F_base)"
+                if other == "force"
+                else "name the platform acceleration (inputs='a_base') or give excitation='base'"
+            )
+            raise BiodynError("outputs", name, f"is an output of excitation='{other}', not of '{excitation}'; {fix}")
+
+
+def to_statespace(model, excitation: str | None = None, *, inputs=None, outputs=None) -> control.StateSpace:
     """The model as a named :class:`control.StateSpace` (time in s, ``s`` in rad/s).
 
     Parameters
     ----------
     model : LumpedModel
         Masses (kg), springs (N/m) and dampers (N·s/m).
-    excitation : {"force", "base"}
+    excitation : {"force", "base"}, optional
         ``"force"``: force inputs ``F_<dof>`` and the model's input groups (N);
-        ``"base"``: ground-platform acceleration ``a_base`` (m/s²).
+        ``"base"``: ground-platform acceleration ``a_base`` (m/s²). Default: inferred
+        (:func:`infer_excitation`): ``"force"`` when ``inputs`` are forces, ``"base"`` when
+        they are ``a_base`` or not named.
     inputs : sequence of str, optional
         Input names to keep, in this order; default all (see :func:`signal_names`).
     outputs : sequence of str, optional
@@ -281,9 +445,9 @@ def to_statespace(model, excitation: str = "force", *, inputs=None, outputs=None
     Raises
     ------
     BiodynError
-        For an unknown excitation, an unknown or repeated signal name (the message
-        lists the valid names), or base excitation of a model with no spring or
-        damper to ``"ground"``.
+        For an unknown excitation, inputs of the other excitation (or a mix), an unknown or
+        repeated signal name (the message lists the valid names), or base excitation of a
+        model with no spring or damper to ``"ground"``.
 
     Examples
     --------
@@ -292,22 +456,29 @@ def to_statespace(model, excitation: str = "force", *, inputs=None, outputs=None
 
     >>> from biodyn_ctrl import LumpedModel
     >>> osc = LumpedModel({"m": 2.0}, [("m", "ground", 800.0)], [("m", "ground", 4.0)])
-    >>> sys = to_statespace(osc, outputs=["x_m", "a_m"])
+    >>> sys = to_statespace(osc, inputs="F_m", outputs=["x_m", "a_m"])
     >>> sys.state_labels, sys.input_labels, sys.output_labels
     (['x_m', 'v_m'], ['F_m'], ['x_m', 'a_m'])
     >>> bool(np.isclose(sys.dcgain()[0, 0], 1 / 800)), float(sys.D[1, 0])
     (True, 0.5)
+
+    Without inputs or an excitation, the platform drives the body:
+
+    >>> to_statespace(osc).input_labels
+    ['a_base']
     """
     check_model(model)
+    excitation = infer_excitation(excitation, inputs)
     names = signal_names(model, excitation)
     if excitation == "base" and not _has_ground(model):
         raise BiodynError(
             "excitation",
             excitation,
             f"model {model.name!r} has no spring or damper to 'ground', so a moving platform cannot drive it; "
-            "add an element to ground or use excitation='force'",
+            "add an element to ground, or name force inputs (inputs='F_<dof>') or excitation='force'",
         )
     input_idx = _select("inputs", inputs, names["inputs"])
+    _refuse_outputs_of_the_other_excitation(model, excitation, outputs, names["outputs"])
     output_idx = _select("outputs", outputs, names["outputs"])
 
     n = model.n

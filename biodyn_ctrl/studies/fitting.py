@@ -40,6 +40,7 @@ import numpy as np
 import pandas as pd
 import scipy.optimize
 
+from biodyn_ctrl.body.elements import is_model
 from biodyn_ctrl.dynamics.files.measured_files import QUANTITY_WORDS, quantity_key
 from biodyn_ctrl.dynamics.frequency_domain.biodynamic import (
     apparent_mass,
@@ -59,10 +60,6 @@ LOG_SPAN = 10.0
 
 class FitWarning(UserWarning):
     """A fit that did not converge, ended on a bound, or cannot tell its parameters apart."""
-
-
-def _is_model(obj) -> bool:
-    return all(hasattr(obj, name) for name in ("dofs", "M", "K", "C", "total_mass", "to_statespace"))
 
 
 def quantity_response(
@@ -415,7 +412,7 @@ class _Problem:
             model = self.build(**values)
         except Exception as exc:  # the user's build: report what it was given and what it said
             raise BiodynError("build", values, f"raised {type(exc).__name__}: {exc}") from exc
-        if not _is_model(model):
+        if not is_model(model):
             raise BiodynError("build", values, f"returned {type(model).__name__}, not a LumpedModel")
         return model
 

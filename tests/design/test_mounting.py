@@ -168,7 +168,7 @@ def test_mount_refuses_bad_supports(body):
         mount(body, actuator())
     with pytest.raises(BiodynError, match="continuous-time control.StateSpace"):
         mount(body, "isolator")
-    with pytest.raises(BiodynError, match="LumpedModel or a control.StateSpace"):
+    with pytest.raises(BiodynError, match="model_or_system = 'int': must be a LumpedModel"):
         mount(42, isolator(20.0, 1e4))
     with pytest.raises(BiodynError, match="outputs"):
         mount(body, isolator(20.0, 1e4), outputs=["a_nose"])

@@ -20,7 +20,7 @@ def body():
 
 
 def _entry_points(body, tmp_path):
-    system = body.to_statespace()
+    system = body.to_statespace("force")
     seated = bd.mount(body, bd.seat(5e4, 500.0, 5.0))
     return {
         "to_statespace outputs": (lambda: body.to_statespace(outputs=["a_haed"]), "outputs", "a_head"),
@@ -29,7 +29,7 @@ def _entry_points(body, tmp_path):
         "bode of a model": (lambda: bd.bode(body, "F_fet", "a_head"), "inputs", "F_feet"),
         "frequency_response": (lambda: frequency_response(body, F_HZ, outputs=["a_haed"]), "outputs", "a_head"),
         "matrix inverse": (
-            lambda: frequency_response(body, F_HZ, inputs=["F_feat"], method="matrix-inverse"),
+            lambda: frequency_response(body, F_HZ, inputs=["F_feat"], algorithm="matrix-inverse"),
             "inputs",
             "F_feet",
         ),

@@ -43,12 +43,13 @@ def free():
 
 
 def test_force_signal_names(chain):
-    sys = to_statespace(chain)
+    sys = to_statespace(chain, "force")
     assert sys.state_labels == ["x_a", "x_b", "v_a", "v_b"]
     assert sys.input_labels == ["F_a", "F_b", "F_both"]
     assert sys.output_labels == ["x_a", "x_b", "v_a", "v_b", "a_a", "a_b"]
     assert sys.name == "chain"
-    assert signal_names(chain)["inputs"] == sys.input_labels
+    assert signal_names(chain, "force")["inputs"] == sys.input_labels
+    assert signal_names(chain)["inputs"] == ["a_base"]  # no excitation named: the platform
 
 
 def test_base_signal_names(chain):
@@ -78,7 +79,7 @@ def test_static_displacement_by_hand(chain):
 
 
 def test_oscillator_closed_form(osc):
-    sys = to_statespace(osc)
+    sys = to_statespace(osc, "force")
     for w in (3.0, 20.0, 200.0):
         h = (sys(1j * w)).ravel()
         x = 1 / (800.0 - 2.0 * w**2 + 1j * w * 4.0)
@@ -87,7 +88,7 @@ def test_oscillator_closed_form(osc):
 
 
 def test_velocity_and_acceleration_are_derivatives(tree):
-    sys = to_statespace(tree)
+    sys = to_statespace(tree, "force")
     s = 1j * 2 * np.pi * 7.3
     h = sys(s)
     x, v, a = h[0:3], h[3:6], h[6:9]
@@ -96,7 +97,7 @@ def test_velocity_and_acceleration_are_derivatives(tree):
 
 
 def test_group_input_is_sum_of_its_dofs(chain):
-    sys = to_statespace(chain)
+    sys = to_statespace(chain, "force")
     np.testing.assert_allclose(sys.B[:, 2], sys.B[:, 0] + sys.B[:, 1])
     np.testing.assert_allclose(sys.D[:, 2], sys.D[:, 0] + sys.D[:, 1])
 
@@ -139,13 +140,16 @@ def test_base_equals_moving_ground_in_force_form(chain):
 def test_base_refused_without_ground(free):
     with pytest.raises(BiodynError, match="no spring or damper to 'ground'"):
         to_statespace(free, "base")
-    assert to_statespace(free).nstates == 4  # force excitation is fine
+    assert to_statespace(free, "force").nstates == 4  # force excitation is fine
+    assert to_statespace(free, inputs="F_a").nstates == 4  # a force named is force excitation
+    with pytest.raises(BiodynError, match="or excitation='force'"):
+        to_statespace(free)  # no inputs named: the platform, which cannot drive a free body
 
 
 def test_selection_keeps_order(chain):
     sys = to_statespace(chain, inputs=["F_both", "F_a"], outputs=["a_b", "x_a"])
     assert sys.input_labels == ["F_both", "F_a"] and sys.output_labels == ["a_b", "x_a"]
-    full = to_statespace(chain)
+    full = to_statespace(chain, "force")
     np.testing.assert_allclose(sys.D, full.D[np.ix_([5, 0], [2, 0])])
     assert to_statespace(chain, inputs="F_a").input_labels == ["F_a"]
 
@@ -158,21 +162,29 @@ def test_selection_keeps_order(chain):
             r"inputs = 'F_c': unknown signal; did you mean 'F_a' or 'F_b'\? valid names are \['F_a', 'F_b', 'F_both'\]",
         ),
         (
-            {"outputs": ["z_a"]},
-            r"outputs = 'z_a': unknown signal; did you mean 'x_a', 'v_a' or 'a_a'\? valid names are",
+            {"outputs": ["q_a"]},
+            r"outputs = 'q_a': unknown signal; did you mean 'x_a', 'v_a' or 'a_a'\? valid names are",
         ),
+        ({"outputs": ["z_a"]}, r"outputs = 'z_a': is an output of excitation='base', not of 'force'"),
         ({"outputs": ["x_a", "x_a"]}, "listed twice"),
         ({"inputs": []}, "is empty"),
     ],
 )
 def test_selection_errors(chain, options, message):
     with pytest.raises(BiodynError, match=message):
-        to_statespace(chain, **options)
+        to_statespace(chain, "force", **options)
 
 
 def test_base_selection_error_lists_base_names(chain):
     with pytest.raises(BiodynError, match=r"\['a_base'\]"):
-        to_statespace(chain, "base", inputs=["F_a"])
+        to_statespace(chain, "base", inputs=["a_bsae"])
+
+
+def test_an_output_of_the_other_excitation_says_which_it_belongs_to(chain):
+    with pytest.raises(BiodynError, match="x_a = |is an output of excitation='force'.*inputs='F_feet'"):
+        to_statespace(chain, outputs=["x_a"])  # no inputs named: base, whose outputs are a_, z_, F_base
+    with pytest.raises(BiodynError, match="is an output of excitation='base'.*inputs='a_base'"):
+        to_statespace(chain, inputs="F_a", outputs=["F_base"])
 
 
 def test_unknown_excitation(chain):
@@ -219,7 +231,7 @@ def test_thesis_model_dimensions_and_zero_hz_limits():
     from biodyn_ctrl.body.standing import thesis_model
 
     model = thesis_model()
-    force = to_statespace(model)
+    force = to_statespace(model, "force")
     assert force.nstates == 30 and force.ninputs == 15 + len(model.input_groups) and force.noutputs == 45
     base = to_statespace(model, "base")
     gain = base.dcgain()[:, 0]

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from biodyn_ctrl.body.elements import check_model
 from biodyn_ctrl.body.mirror import reference_entries
 from biodyn_ctrl.dynamics.modes.modal import damped_modes, state_poles
 from biodyn_ctrl.dynamics.systems import to_statespace
@@ -82,8 +83,7 @@ def mode_shapes(model) -> ModeShapes:
     >>> np.round(modes.shapes.real, 3).tolist()
     [[1.0, -0.618], [0.618, 1.0]]
     """
-    if not (hasattr(model, "dofs") and hasattr(model, "M")):
-        raise BiodynError("model", type(model).__name__, "must be a LumpedModel")
+    check_model(model)
     n = model.n
     # by mirror blocks (as damped_modes finds the poles): each shape of a symmetric body is exactly
     # symmetric or antisymmetric, even where two such modes share a frequency (the feet, 88 Hz)

@@ -18,10 +18,10 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+from biodyn_ctrl.body.elements import is_model
 from biodyn_ctrl.body.mirror import block_eig
 from biodyn_ctrl.body.normal_modes import REL_TOL as _REL_TOL
 from biodyn_ctrl.body.normal_modes import rigid_body_count
-from biodyn_ctrl.errors import BiodynError
 
 __all__ = ["DampedModes", "damped_modes", "state_poles"]
 
@@ -150,17 +150,13 @@ def damped_modes(model_or_system) -> DampedModes:
     (True, ('oscillatory',))
     """
     rigid = None
-    if hasattr(model_or_system, "M") and hasattr(model_or_system, "K"):
-        from biodyn_ctrl.dynamics.systems import to_statespace
+    from biodyn_ctrl.dynamics.systems import as_system, to_statespace  # python-control only when needed
 
+    if is_model(model_or_system):  # the poles do not depend on the excitation; force needs no ground
         system = to_statespace(model_or_system, "force")
         rigid = rigid_body_count(model_or_system)
-    elif isinstance(getattr(model_or_system, "A", None), np.ndarray):
-        system = model_or_system
     else:
-        raise BiodynError(
-            "model_or_system", type(model_or_system).__name__, "must be a LumpedModel or a control.StateSpace"
-        )
+        system = as_system(model_or_system)
     poles = state_poles(system)
     if rigid is not None:  # each rigid-body mode is a double pole at 0: the 2·rigid smallest, exactly
         is_zero = np.argsort(np.argsort(np.abs(poles), kind="stable"), kind="stable") < 2 * rigid

@@ -66,9 +66,11 @@ import numpy as np
 import pandas as pd
 import scipy.linalg
 
-from biodyn_ctrl.dynamics.systems import EXCITATIONS, signal_units, to_statespace
+from biodyn_ctrl.body.elements import is_model
+from biodyn_ctrl.dynamics.excitation import infer_excitation
+from biodyn_ctrl.dynamics.systems import as_system, signal_units, to_statespace
 from biodyn_ctrl.dynamics.time_domain.recursion import balancing, discrete_recursion
-from biodyn_ctrl.errors import BiodynError, did_you_mean
+from biodyn_ctrl.errors import BiodynError
 from biodyn_ctrl.signals import Signal, from_array
 
 __all__ = [
@@ -94,12 +96,12 @@ def _system_matrices(system) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nda
     return tuple(np.asarray(m, dtype=float) for m in (system.A, system.B, system.C, system.D))
 
 
-def minimum_sample_rate(system) -> float:
+def minimum_sample_rate(model_or_system) -> float:
     """The sample rate that :func:`simulate` must exceed: twice the fastest oscillatory mode, Hz.
 
     Parameters
     ----------
-    system : LumpedModel or control.StateSpace
+    model_or_system : LumpedModel or control.StateSpace
         A model (its poles do not depend on the excitation) or a continuous-time system,
         time in s.
 
@@ -118,8 +120,10 @@ def minimum_sample_rate(system) -> float:
     >>> round(minimum_sample_rate(osc), 3), round(2 * 100 / (2 * np.pi), 3)
     (31.831, 31.831)
     """
-    if hasattr(system, "M") and hasattr(system, "K"):
-        system = to_statespace(system, "force")
+    if is_model(model_or_system):  # the poles do not depend on the excitation; force needs no ground
+        system = to_statespace(model_or_system, "force")
+    else:
+        system = as_system(model_or_system)
     a_matrix = np.asarray(system.A, dtype=float)
     if a_matrix.size == 0:
         return 0.0
@@ -216,32 +220,16 @@ def discretize(system, fs: float, hold: str = "zoh") -> tuple[control.StateSpace
     return discrete, gamma2
 
 
-def _as_system(model, excitation: str, inputs, outputs, signal_columns: list[str] | None) -> control.StateSpace:
-    """The continuous system to simulate, with the chosen inputs and outputs."""
-    if isinstance(model, control.StateSpace):
-        if not model.isctime(strict=True):
-            raise BiodynError("model", model.name, "must be a continuous-time system (dt = 0); this one is discrete")
-        in_idx = _pick("inputs", inputs, list(model.input_labels))
-        out_idx = _pick("outputs", outputs, list(model.output_labels))
-        a, b, c, d = _system_matrices(model)
-        return control.ss(
-            a,
-            b[:, in_idx],
-            c[out_idx],
-            d[np.ix_(out_idx, in_idx)],
-            name=model.name,
-            states=list(model.state_labels),
-            inputs=[model.input_labels[i] for i in in_idx],
-            outputs=[model.output_labels[i] for i in out_idx],
-        )
-    if not (hasattr(model, "dofs") and hasattr(model, "M")):
+def _as_system(
+    model_or_system, excitation: str | None, inputs, outputs, signal_columns: list[str] | None
+) -> control.StateSpace:
+    """The continuous system to simulate, with the chosen inputs and outputs (the model contract: as_system)."""
+    if isinstance(model_or_system, control.StateSpace) and not model_or_system.isctime(strict=True):
         raise BiodynError(
-            "model", type(model).__name__, "must be a LumpedModel or a continuous-time control.StateSpace"
+            "model_or_system", model_or_system.name, "must be a continuous-time system (dt = 0); this one is discrete"
         )
-    if excitation not in EXCITATIONS:
-        raise BiodynError("excitation", excitation, f"must be one of {list(EXCITATIONS)}")
-    if excitation == "force" and inputs is None:
-        available = model.force_inputs()
+    if is_model(model_or_system) and inputs is None and infer_excitation(excitation) == "force":
+        available = model_or_system.force_inputs()
         if signal_columns and all(name in available for name in signal_columns):
             inputs = signal_columns
         else:
@@ -250,23 +238,7 @@ def _as_system(model, excitation: str, inputs, outputs, signal_columns: list[str
                 None,
                 f"name the force input(s) the signal drives, e.g. inputs=['F_feet']; the model has {available}",
             )
-    return to_statespace(model, excitation, inputs=inputs, outputs=outputs)
-
-
-def _pick(field: str, wanted, available: list[str]) -> list[int]:
-    if wanted is None:
-        return list(range(len(available)))
-    wanted = [wanted] if isinstance(wanted, str) else list(wanted)
-    if not wanted:
-        raise BiodynError(field, wanted, f"is empty; give at least one of {available}")
-    unknown = [name for name in wanted if name not in available]
-    if unknown:
-        raise BiodynError(
-            field, unknown[0], f"unknown signal; {did_you_mean(unknown[0], available)}valid names are {available}"
-        )
-    if len(set(wanted)) != len(wanted):
-        raise BiodynError(field, wanted, "lists a name twice")
-    return [available.index(name) for name in wanted]
+    return as_system(model_or_system, excitation=excitation, inputs=inputs, outputs=outputs, field="model_or_system")
 
 
 def _signal_columns(signal: Signal, inputs: list[str], columns) -> np.ndarray:
@@ -415,10 +387,10 @@ def _array_samples(signal, fs, input_names: list[str]) -> np.ndarray:
 
 
 def plan_simulation(
-    model,
+    model_or_system,
     signal,
     fs=None,
-    excitation: str = "base",
+    excitation: str | None = None,
     inputs=None,
     outputs=None,
     hold: str = "zoh",
@@ -430,7 +402,7 @@ def plan_simulation(
 
     Parameters
     ----------
-    model, signal, fs, excitation, inputs, outputs, hold, x0, columns
+    model_or_system, signal, fs, excitation, inputs, outputs, hold, x0, columns
         As in :func:`simulate`; ``signal=None`` for a record that will arrive in blocks
         (then ``fs`` is required and ``columns`` is not allowed).
 
@@ -453,7 +425,8 @@ def plan_simulation(
     """
     hold = _check_hold(hold)
     is_signal = isinstance(signal, Signal)
-    system = _as_system(model, excitation, inputs, outputs, list(signal.data.columns) if is_signal else None)
+    columns_given = list(signal.data.columns) if is_signal else None
+    system = _as_system(model_or_system, excitation, inputs, outputs, columns_given)
     input_names = list(system.input_labels)
     if is_signal:
         if fs is not None:
@@ -469,7 +442,7 @@ def plan_simulation(
             raise BiodynError("fs", None, "give the sample rate of the array, in Hz")
         rate, t0 = from_array([0.0, 0.0], fs).fs, 0.0  # the one validation of a sample rate
         u = None if signal is None else _array_samples(signal, rate, input_names)
-    name = str(model.name) if hasattr(model, "dofs") and hasattr(model, "to_statespace") else system.name
+    name = str(model_or_system.name) if is_model(model_or_system) else system.name
     _check_rate(system, rate, name)
     x_start = _initial_state(x0, list(system.state_labels))
     a, b, c, d = _system_matrices(system)
@@ -478,10 +451,10 @@ def plan_simulation(
 
 
 def simulate(
-    model,
+    model_or_system,
     signal,
     fs=None,
-    excitation: str = "base",
+    excitation: str | None = None,
     inputs=None,
     outputs=None,
     hold: str = "zoh",
@@ -493,9 +466,10 @@ def simulate(
 
     Parameters
     ----------
-    model : LumpedModel or control.StateSpace
+    model_or_system : LumpedModel or control.StateSpace
         The body (e.g. :func:`~biodyn_ctrl.standing_model`), or any continuous-time system
-        with named signals (time in s, ``s`` in rad/s).
+        with named signals (time in s, ``s`` in rad/s)
+        (:func:`~biodyn_ctrl.dynamics.systems.as_system`).
     signal : array_like or Signal
         Samples, one row per time step: 1-D for one input, 2-D (samples × inputs) for
         several, in SI units of the inputs (``a_base`` m/s², forces N); or a
@@ -504,13 +478,15 @@ def simulate(
     fs : float, optional
         Sample rate, Hz: required for an array; for a Signal leave it out (or give the
         same rate). Must exceed :func:`minimum_sample_rate` (see the module notes).
-    excitation : {"base", "force"}
+    excitation : {"base", "force"}, optional
         ``"base"``: platform acceleration ``a_base`` under the feet; ``"force"``: forces
-        at the ``inputs``. Ignored for a ``control.StateSpace`` (its own inputs are used).
+        at the ``inputs``. Default: inferred from ``inputs`` (``F_…``: force), and
+        ``"base"`` when none is named (:func:`~biodyn_ctrl.dynamics.excitation.infer_excitation`).
+        Not used for a ``control.StateSpace`` (its own inputs are used).
     inputs : sequence of str, optional
         Inputs the signal drives, in column order. Base: ``["a_base"]`` (default). Force:
-        e.g. ``["F_feet"]`` (100 N = 100 N on each foot); required unless the Signal's
-        column names are force inputs.
+        e.g. ``["F_feet"]`` (100 N = 100 N on each foot); with ``excitation="force"`` and no
+        inputs, the Signal's column names if they are force inputs.
     outputs : sequence of str, optional
         Output names (default: all of the system's): ``a_<dof>`` (m/s², absolute),
         ``z_<dof>`` (m, relative to the platform), ``F_base`` (N) for base excitation;
@@ -554,6 +530,6 @@ def simulate(
     >>> round(float(df["a_m"].iloc[-1]), 6), round(float(df["F_base"].iloc[-1]), 6)
     (1.0, 2.0)
     """
-    plan = plan_simulation(model, signal, fs, excitation, inputs, outputs, hold, x0=x0, columns=columns)
+    plan = plan_simulation(model_or_system, signal, fs, excitation, inputs, outputs, hold, x0=x0, columns=columns)
     recursion = plan.recursion(plan.samples[0])
     return plan.frame(recursion.run(plan.samples, BLOCK_SAMPLES), 0, recursion.route)

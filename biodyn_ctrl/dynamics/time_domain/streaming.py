@@ -55,10 +55,10 @@ def _progress(progress, total: int | None):
 
 
 def simulate_blocks(
-    model,
+    model_or_system,
     signal,
     fs=None,
-    excitation: str = "base",
+    excitation: str | None = None,
     inputs=None,
     outputs=None,
     hold: str = "zoh",
@@ -72,8 +72,9 @@ def simulate_blocks(
 
     Parameters
     ----------
-    model, fs, excitation, inputs, outputs, hold, x0, columns
-        As in :func:`~biodyn_ctrl.dynamics.time_domain.simulation.simulate`.
+    model_or_system, fs, excitation, inputs, outputs, hold, x0, columns
+        As in :func:`~biodyn_ctrl.dynamics.time_domain.simulation.simulate` (``excitation`` None:
+        inferred from ``inputs``, ``"base"`` when none is named).
     signal : array_like, Signal or iterable of array_like
         The whole record (samples × inputs, or a Signal), cut here into blocks of
         ``block_size``; or an iterable yielding consecutive blocks of samples (each of
@@ -114,7 +115,7 @@ def simulate_blocks(
     size = _block_size(block_size)
     given = isinstance(signal, (Signal, np.ndarray, list, tuple))
     plan = simulation.plan_simulation(
-        model, signal if given else None, fs, excitation, inputs, outputs, hold, x0=x0, columns=columns
+        model_or_system, signal if given else None, fs, excitation, inputs, outputs, hold, x0=x0, columns=columns
     )
     if not given and not isinstance(signal, Iterable):
         raise BiodynError(
