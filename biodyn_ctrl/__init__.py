@@ -22,9 +22,11 @@ Examples
 >>> body = bd.standing_model()
 >>> body.dofs[:3]
 ('head', 'neck', 'upper_torso')
->>> sys = body.to_statespace(inputs=["F_feet"], outputs=["a_head"])
->>> sys.input_labels, sys.output_labels
+>>> system = body.to_statespace(inputs=["F_feet"], outputs=["a_head"])
+>>> system.input_labels, system.output_labels
 (['F_feet'], ['a_head'])
+>>> bd.frequency_response(body, [2.0], outputs="a_head").inputs  # no inputs named: the platform
+('a_base',)
 """
 
 from __future__ import annotations
@@ -68,7 +70,8 @@ _API = {
     "normal_modes": "body.normal_modes",
     "damped_modes": "dynamics.modes.modal",
     "effective_modal_mass": "body.normal_modes",
-    "frequency_grid": "dynamics.frequency_domain.responses",
+    "frequency_response": "dynamics.frequency_domain.responses",
+    "frequency_grid": "dynamics.frequency_domain.grids",
     "matrix_inverse_response": "dynamics.frequency_domain.responses",
     "statespace_response": "dynamics.frequency_domain.responses",
     "force_response": "dynamics.frequency_domain.responses",
@@ -181,10 +184,11 @@ if TYPE_CHECKING:  # static analysers and IDEs see ordinary imports
         transmissibility,
     )
     from biodyn_ctrl.dynamics.frequency_domain.channels import ChannelTF, CoefficientPrecisionWarning, channel_tf
+    from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
     from biodyn_ctrl.dynamics.frequency_domain.half_power import HalfPower, half_power_damping
     from biodyn_ctrl.dynamics.frequency_domain.responses import (
         force_response,
-        frequency_grid,
+        frequency_response,
         matrix_inverse_response,
         statespace_response,
     )

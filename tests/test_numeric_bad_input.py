@@ -109,7 +109,7 @@ def test_a_system_with_nan_entries_is_refused_by_export(tmp_path, suffix):
     bad = control.ss([[np.nan]], [[1.0]], [[1.0]], [[0.0]], inputs=["F_m"], outputs=["x_m"], name="broken")
     with pytest.raises(BiodynError) as info:
         bd.export(bad, tmp_path / f"tf.{suffix}")
-    assert info.value.field == "sys" and info.value.value == "broken" and "A matrix" in info.value.reason
+    assert info.value.field == "model_or_system" and info.value.value == "broken" and "A matrix" in info.value.reason
     assert not (tmp_path / f"tf.{suffix}").exists()
 
 

@@ -12,7 +12,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from biodyn_ctrl.dynamics.files.measured_files import QUANTITY_WORDS
-from biodyn_ctrl.dynamics.frequency_domain.solve import refine_at_poles
+from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
 from biodyn_ctrl.plots.figures import new_figure
 from biodyn_ctrl.validation import figure_path
 
@@ -77,8 +77,9 @@ def plot_fit(result, path=None, *, title: str | None = None, points: int = 400, 
     positive = freqs[freqs > 0]
     low = positive[0] if positive.size else 0.1
     log_x = positive.size > 0 and freqs[-1] / low > 30
-    base = np.geomspace(low, freqs[-1], points) if log_x else np.linspace(freqs[0], freqs[-1], points)
-    grid = refine_at_poles(np.asarray(result.model.to_statespace("base").A), base)
+    spacing = "log" if log_x else "linear"
+    start = low if log_x else freqs[0]
+    grid = frequency_grid(start, freqs[-1], points=points, spacing=spacing, resolve=result.model)
     curve = result.fitted(grid).complex(result.signal)
     measured = np.asarray(result.measured)
     with_phase = bool(np.iscomplexobj(measured))

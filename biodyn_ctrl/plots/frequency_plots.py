@@ -20,10 +20,12 @@ from collections.abc import Mapping
 import numpy as np
 from matplotlib.figure import Figure
 
-from biodyn_ctrl.dynamics.frequency_domain.channels import as_statespace, channel_unit, select_signals
+from biodyn_ctrl.body.elements import is_model
+from biodyn_ctrl.dynamics.frequency_domain.channels import channel_unit
+from biodyn_ctrl.dynamics.frequency_domain.grids import frequencies_argument
 from biodyn_ctrl.dynamics.frequency_domain.result import FrequencyResponse
-from biodyn_ctrl.dynamics.frequency_domain.solve import frequency_grid_hz, resolved, ss_response
-from biodyn_ctrl.dynamics.systems import signal_units
+from biodyn_ctrl.dynamics.frequency_domain.solve import resolved, ss_response
+from biodyn_ctrl.dynamics.systems import as_system, signal_units
 from biodyn_ctrl.errors import BiodynError
 from biodyn_ctrl.plots.figures import given_axes, new_figure
 from biodyn_ctrl.plots.labels import grid as _grid
@@ -56,17 +58,15 @@ def _axes_pair(figure, ax, with_phase: bool, path, legend_rows: int):
     return fig, fig.subplots(), None
 
 
-def _from_system(system, inputs, outputs, freqs_hz, excitation):
+def _from_system(model_or_system, inputs, outputs, freqs_hz, excitation):
     """Frequencies (Hz), values and rounding-error bounds ``(outputs, inputs, k)`` of a system's channels."""
-    band = getattr(system, "frequency_band_hz", None)  # a body model's whole-body band
-    sys = as_statespace(system, inputs, excitation)
-    inputs, outputs = select_signals(sys, inputs, outputs)
-    f = frequency_grid_hz(sys, freqs_hz, band_hz=band)
-    sub = sys[[sys.output_labels.index(o) for o in outputs], [sys.input_labels.index(i) for i in inputs]]
-    values, bounds = ss_response(sub, 2 * np.pi * f, error_bound=True)
+    system = as_system(model_or_system, excitation=excitation, inputs=inputs, outputs=outputs)
+    inputs, outputs = list(system.input_labels), list(system.output_labels)
+    f = frequencies_argument(freqs_hz, model_or_system)  # a model's whole-body band, refined at light modes
+    values, bounds = ss_response(system, 2 * np.pi * f, error_bound=True)
     units = {(o, i): channel_unit(signal_units(o, "1"), signal_units(i, "1")) for o in outputs for i in inputs}
     # a model's own name in titles ("Table 4.1"), not its python-control identifier ("Table 4_1")
-    name = str(system.name) if hasattr(system, "to_statespace") and hasattr(system, "dofs") else sys.name
+    name = str(model_or_system.name) if is_model(model_or_system) else system.name
     return f, values, bounds, inputs, outputs, units, name
 
 
@@ -83,7 +83,7 @@ def _hidden_note(f: np.ndarray, shown: np.ndarray) -> str:
 
 
 def bode(
-    system,
+    model_or_system,
     inputs=None,
     outputs=None,
     freqs_hz=None,
@@ -100,9 +100,9 @@ def bode(
 
     Parameters
     ----------
-    system : control.StateSpace, LumpedModel or FrequencyResponse
-        Named system (``s`` in rad/s inside); a model's ``to_statespace`` is
-        called here. A computed response (:func:`~biodyn_ctrl.apparent_mass`,
+    model_or_system : control.StateSpace, LumpedModel or FrequencyResponse
+        Named system (``s`` in rad/s inside), or a model, made into one by
+        :func:`~biodyn_ctrl.dynamics.systems.as_system`. A computed response (:func:`~biodyn_ctrl.apparent_mass`,
         :func:`~biodyn_ctrl.transmissibility` ...) is drawn on its own frequencies with
         its quantity and unit in words (kg for an apparent mass, 1 for a transmissibility;
         :func:`~biodyn_ctrl.plots.response_plots.plot_response`).
@@ -116,7 +116,9 @@ def bode(
         tuple) gets 500 log-spaced points plus dense points at every lightly damped mode,
         so that peaks are drawn at their true height.
     excitation : {"force", "base"}, optional
-        For a model: default ``"base"`` when ``inputs`` has ``"a_base"``, else ``"force"``.
+        For a model: default inferred from ``inputs`` (``F_…``: force, ``a_base``: base),
+        and ``"base"``, the platform under the body, when no input is named
+        (:func:`~biodyn_ctrl.dynamics.excitation.infer_excitation`).
     phase : bool
         Draw the phase (degrees, unwrapped) below the amplitude.
     dB : bool
@@ -169,7 +171,7 @@ def bode(
     ('apparent mass (kg)', 'apparent mass')
     >>> import matplotlib.pyplot as plt; plt.close("all")
     """
-    if isinstance(system, FrequencyResponse):  # a computed response: apparent mass, transmissibility ...
+    if isinstance(model_or_system, FrequencyResponse):  # a computed response: apparent mass, transmissibility ...
         if freqs_hz is not None or ax is not None or dB:
             raise BiodynError(
                 "freqs_hz" if freqs_hz is not None else "ax" if ax is not None else "dB",
@@ -177,11 +179,13 @@ def bode(
                 "a FrequencyResponse is drawn on its own frequencies, into a figure of its own, "
                 "logarithmically; compute it on the frequencies you want",
             )
-        return plot_response(system, outputs=outputs, phase=phase, title=title, figure=figure, path=path)
+        return plot_response(model_or_system, outputs=outputs, phase=phase, title=title, figure=figure, path=path)
     path = figure_path(path)
     if ax is not None:  # checked before the response is computed
         given_axes(ax, _BODE_AXES)
-    f, values, bounds, inputs, outputs, units, name = _from_system(system, inputs, outputs, freqs_hz, excitation)
+    f, values, bounds, inputs, outputs, units, name = _from_system(
+        model_or_system, inputs, outputs, freqs_hz, excitation
+    )
     shown = resolved(values, bounds)
     n_channels = len(inputs) * len(outputs)
     legend_rows = 0 if n_channels == 1 else -(-n_channels // 2)

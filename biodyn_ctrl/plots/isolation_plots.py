@@ -14,7 +14,8 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import FancyBboxPatch
 
-from biodyn_ctrl.dynamics.frequency_domain.solve import refine_at_poles, ss_response
+from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
+from biodyn_ctrl.dynamics.frequency_domain.solve import ss_response
 from biodyn_ctrl.exposure.weightings import weighting_factor
 from biodyn_ctrl.plots.figures import new_figure
 from biodyn_ctrl.plots.labels import signal_description
@@ -56,7 +57,7 @@ def plot_isolation(design, *, band_hz=None, path=None) -> Figure:
     path = figure_path(path)
     freqs = design.floor_psd[0]
     lo, hi = (max(freqs[0], 0.1), freqs[-1]) if band_hz is None else band_hz
-    grid = refine_at_poles(np.asarray(design.passive.A, float), np.geomspace(lo, hi, 600))
+    grid = frequency_grid(lo, hi, points=600, resolve=design.passive)  # log-spaced, dense at light modes
     factor = weighting_factor(design.weighting, grid)
     fig = new_figure((7.0, 6.0), path)
     top, bottom = fig.subplots(2, 1, sharex=True)

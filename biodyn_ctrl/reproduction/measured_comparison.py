@@ -26,7 +26,7 @@ import numpy as np
 import pandas as pd
 
 from biodyn_ctrl.dynamics.frequency_domain.biodynamic import absorbed_power, apparent_mass, transmissibility
-from biodyn_ctrl.dynamics.frequency_domain.solve import refine_at_poles
+from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
 from biodyn_ctrl.dynamics.modes.modal import damped_modes
 from biodyn_ctrl.dynamics.modes.stacked_modes import stacked_modes
 from biodyn_ctrl.dynamics.modes.stacked_responses import (
@@ -107,8 +107,7 @@ def _head(model) -> str:
 
 
 def _grid(model, points: int) -> np.ndarray:
-    base = np.geomspace(_BAND_HZ[0], _BAND_HZ[1], points)
-    return refine_at_poles(np.asarray(model.to_statespace("base").A), base)
+    return frequency_grid(_BAND_HZ[0], _BAND_HZ[1], points=points, resolve=model)  # log-spaced, dense at light modes
 
 
 def comparison_curves(models: dict | None = None, *, points: int = 600) -> dict:

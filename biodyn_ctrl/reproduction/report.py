@@ -29,6 +29,7 @@ this module only assembles and writes. The command ``biodyn-ctrl report`` calls
 from __future__ import annotations
 
 import json
+import math
 import sys
 import time
 from pathlib import Path
@@ -36,6 +37,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
 from biodyn_ctrl.errors import BiodynError
 from biodyn_ctrl.reproduction.damping_tables import (
     TABLE_7_4_SEGMENTS,
@@ -49,9 +51,7 @@ from biodyn_ctrl.reproduction.response_tables import (
     FIGURE_NUMBERS,
     LOAD_CASES,
     SEGMENT_COLUMNS,
-    curve_grid,
     natural_frequency_table,
-    report_grid,
     response_comparison,
     response_table,
     thesis_response_table,
@@ -170,16 +170,17 @@ def build_report(
     fmin_hz, fmax_hz, step_hz : float, optional
         The coarse grid of the tables in Hz; default the thesis's 0-40 Hz in 2 Hz steps (a
         range that is not a whole number of 2 Hz steps gets the finer step that fits, as
-        :func:`~biodyn_ctrl.reproduction.response_tables.report_grid` says). The
-        figures and the comfort view use a fine grid (``curve_step_hz``, refined near light
-        modes) over the same range.
+        :func:`~biodyn_ctrl.frequency_grid` gives it; ``fmax_hz > fmin_hz``). The
+        figures and the comfort view use a fine grid (steps of at most ``curve_step_hz``,
+        refined near light modes) over the same range.
     figure_format : {"png", "svg", "pdf"}, optional
         Format of the figures; default PNG.
     progress : bool or callable, optional
         True (default): one line per step on stderr (``"[3/10] frequency responses ..."``);
         False: silent; a callable receives each line instead.
     curve_step_hz : float, optional
-        Uniform step of the fine grid in Hz; default 0.02.
+        Largest uniform step of the fine grid in Hz (the span in equal steps no wider);
+        default 0.02.
 
     Returns
     -------
@@ -207,7 +208,9 @@ def build_report(
     """
     started = time.perf_counter()
     say = _reporter(progress)
-    coarse = report_grid(fmin_hz, fmax_hz, step_hz)
+    coarse = frequency_grid(fmin_hz, fmax_hz, step_hz)  # without a step, the one that fits (2 Hz where it does)
+    if coarse.size < 2:
+        raise BiodynError("fmax", fmax_hz, f"must be above fmin = {fmin_hz} Hz")
     if figure_format not in _FORMATS:
         raise BiodynError("format", figure_format, f"must be one of {', '.join(_FORMATS)}")
     if not (np.isfinite(curve_step_hz) and curve_step_hz > 0):
@@ -238,7 +241,11 @@ def build_report(
 
     announce(REPORT_STEPS[0])
     models = {"computed": _model_for(subject), "published": thesis_model()}
-    fine = {key: curve_grid(m, float(coarse[0]), float(coarse[-1]), step_hz=curve_step_hz) for key, m in models.items()}
+    curve_points = math.ceil(span / curve_step_hz) + 1  # equal steps of at most curve_step_hz
+    fine = {
+        key: frequency_grid(coarse[0], coarse[-1], points=curve_points, spacing="linear", resolve=m)
+        for key, m in models.items()
+    }
 
     announce(REPORT_STEPS[1])
     modes = {key: natural_frequency_table(m) for key, m in models.items()}

@@ -11,27 +11,22 @@ in N on *each* member of an input group (``F_feet``: 100 N on each foot), as in 
 
 from __future__ import annotations
 
-import math
 from importlib import resources
 
 import numpy as np
 import pandas as pd
 
 from biodyn_ctrl.body.normal_modes import normal_modes
-from biodyn_ctrl.dynamics.frequency_domain.responses import fitting_step_hz, force_response
-from biodyn_ctrl.dynamics.frequency_domain.solve import refine_at_poles
+from biodyn_ctrl.dynamics.frequency_domain.responses import force_response
 from biodyn_ctrl.dynamics.systems import to_statespace
 from biodyn_ctrl.errors import BiodynError
-from biodyn_ctrl.validation import frequency_count
 
 __all__ = [
     "LOAD_CASES",
     "SEGMENT_COLUMNS",
     "FIGURE_NUMBERS",
     "thesis_data_table",
-    "report_grid",
     "harmonic_response",
-    "curve_grid",
     "natural_frequency_table",
     "thesis_response_table",
     "response_table",
@@ -92,58 +87,6 @@ def thesis_data_table(name: str) -> pd.DataFrame:
         return pd.read_csv(handle, comment="#")
 
 
-def report_grid(fmin_hz: float = 0.0, fmax_hz: float = 40.0, step_hz: float | None = None) -> np.ndarray:
-    """The coarse grid of the report's tables, in Hz (default the thesis's 0-40 Hz in 2 Hz steps).
-
-    Parameters
-    ----------
-    fmin_hz, fmax_hz : float
-        First and last frequency in Hz, ``0 <= fmin_hz < fmax_hz``.
-    step_hz : float, optional
-        Positive step in Hz that divides ``fmax_hz - fmin_hz``; default 2 Hz, or where the
-        range is not a whole number of 2 Hz steps the step of
-        :func:`~biodyn_ctrl.dynamics.frequency_domain.responses.fitting_step_hz` (1 Hz for 1-10 Hz).
-
-    Returns
-    -------
-    numpy.ndarray
-        The frequencies in Hz.
-
-    Raises
-    ------
-    BiodynError
-        For a negative or non-finite value, ``fmax_hz <= fmin_hz``, a step that is not
-        positive or does not divide the span.
-
-    Examples
-    --------
-    >>> report_grid(0, 40, 2)[[0, -1]].tolist(), len(report_grid())
-    ([0.0, 40.0], 21)
-    >>> report_grid(1, 10).tolist()[:3]
-    [1.0, 2.0, 3.0]
-    """
-    if step_hz is None:
-        try:
-            step_hz = fitting_step_hz(float(fmin_hz), float(fmax_hz))
-        except (TypeError, ValueError):
-            step_hz = 2.0  # the checks below name the value that is not a number
-    try:
-        step, fmin, fmax = float(step_hz), float(fmin_hz), float(fmax_hz)
-    except (TypeError, ValueError):
-        raise BiodynError("step", step_hz, "fmin, fmax and step must be numbers in Hz") from None
-    if not step > 0:
-        raise BiodynError("step", step_hz, "must be a positive frequency step in Hz, e.g. 2")
-    if not (np.isfinite(fmin) and np.isfinite(fmax) and fmin >= 0):
-        raise BiodynError("fmin", fmin_hz, "fmin and fmax must be finite, non-negative frequencies in Hz")
-    if fmax <= fmin:
-        raise BiodynError("fmax", fmax_hz, f"must be above fmin = {fmin_hz} Hz")
-    count = (fmax - fmin) / step
-    frequency_count("step", step_hz, count + 1, fix=f"use a larger step for {fmin:g}-{fmax:g} Hz")
-    if abs(count - round(count)) > 1e-9 * max(count, 1.0):
-        raise BiodynError("step", step_hz, f"the span {fmin:g}-{fmax:g} Hz is not a whole number of steps")
-    return np.linspace(fmin, fmax, int(round(count)) + 1)
-
-
 def harmonic_response(model, input_name: str, freqs_hz, *, amplitude_n: float = 1.0) -> np.ndarray:
     """Complex displacement amplitudes of every dof for a harmonic force, ``(K - w^2 M + j w C) X = F``.
 
@@ -183,69 +126,6 @@ def harmonic_response(model, input_name: str, freqs_hz, *, amplitude_n: float = 
     """
     response = force_response(model, input_name, freqs_hz, amplitude=amplitude_n, quantities="x")
     return response.response[:, :, 0]
-
-
-def curve_grid(
-    model,
-    fmin_hz: float = 0.0,
-    fmax_hz: float = 40.0,
-    *,
-    step_hz: float = 0.02,
-    points_per_peak: int = 201,
-    widths: float = 20.0,
-) -> np.ndarray:
-    """A fine grid for response curves: uniform steps plus dense points around light modes.
-
-    Around each oscillatory mode whose half-power band ``2 zeta fn`` is narrower than ten
-    steps, ``points_per_peak`` points span ``fn +- max(widths * zeta * fn, step_hz)``, so that
-    even a mode with ``zeta = 0.001`` (a band of 0.004 Hz at 2 Hz) is drawn with its true peak.
-
-    Parameters
-    ----------
-    model : LumpedModel
-        The model whose lightly damped poles set the refinement (as :func:`biodyn_ctrl.dynamics.frequency_domain.solve.refine_at_poles`).
-    fmin_hz, fmax_hz : float
-        Range in Hz, ``0 <= fmin_hz < fmax_hz``.
-    step_hz : float, optional
-        Uniform step in Hz; default 0.02 Hz.
-    points_per_peak : int, optional
-        Points added around each light mode; default 201.
-    widths : float, optional
-        Half-width of the refined window in units of ``zeta * fn``; default 20.
-
-    Returns
-    -------
-    numpy.ndarray
-        Strictly increasing frequencies in Hz within ``[fmin_hz, fmax_hz]``.
-
-    Raises
-    ------
-    BiodynError
-        For a bad range or step.
-
-    Examples
-    --------
-    >>> from biodyn_ctrl import LumpedModel
-    >>> osc = LumpedModel({"m": 1.0}, [("m", "ground", (2 * np.pi) ** 2)], [("m", "ground", 0.002 * 2 * np.pi)])
-    >>> f = curve_grid(osc, 0, 4)
-    >>> bool(np.all(np.diff(f) > 0)) and int(np.sum(np.abs(f - 1.0) < 0.001)) >= 5
-    True
-    """
-    if not (np.isfinite(step_hz) and step_hz > 0):
-        raise BiodynError("step_hz", step_hz, "must be a positive step in Hz")
-    if not (0 <= fmin_hz < fmax_hz and np.isfinite(fmax_hz)):
-        raise BiodynError("fmax_hz", fmax_hz, f"must be finite and above fmin_hz = {fmin_hz} (both in Hz, >= 0)")
-    count = (
-        frequency_count(
-            "step_hz",
-            step_hz,
-            max(math.ceil((fmax_hz - fmin_hz) / step_hz), 1) + 1,
-            fix=f"use a larger step for {fmin_hz:g}-{fmax_hz:g} Hz",
-        )
-        - 1
-    )
-    uniform = np.linspace(fmin_hz, fmax_hz, count + 1)
-    return refine_at_poles(to_statespace(model).A, uniform, points_per_peak=points_per_peak, widths=widths)
 
 
 def _mac(shapes: np.ndarray, vectors: np.ndarray, mass: np.ndarray) -> np.ndarray:
@@ -295,7 +175,7 @@ def natural_frequency_table(model, *, thesis: bool = True, min_mac: float = 0.8)
     phi = modes.shapes
     with np.errstate(divide="ignore", invalid="ignore"):
         modal_zeta = np.einsum("ij,ik,kj->j", phi, model.C, phi) / (2 * omega)
-    poles, vectors = np.linalg.eig(np.asarray(to_statespace(model).A))
+    poles, vectors = np.linalg.eig(np.asarray(to_statespace(model, "force").A))
     upper = poles.imag > 1e-9 * max(np.abs(poles).max(), 1.0)
     poles, vectors = poles[upper], vectors[: model.n, upper]
     n = model.n

@@ -31,13 +31,13 @@ import numpy as np
 import pandas as pd
 
 from biodyn_ctrl.body.standing import DOFS
+from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
 from biodyn_ctrl.errors import BiodynError
 from biodyn_ctrl.exposure.comfort import FIG_2_3_DURATIONS, comfort_assessment
 from biodyn_ctrl.reproduction.response_tables import (
     LOAD_CASES,
     _printed_at,
     harmonic_response,
-    report_grid,
     thesis_data_table,
 )
 
@@ -133,7 +133,7 @@ def whole_body_curves(
     """
     if quantity not in _QUANTITY_UNIT:
         raise BiodynError("quantity", quantity, "must be 'a' (m/s^2), 'v' (m/s) or 'x' (m)")
-    f = report_grid(0, 40, 2) if freqs_hz is None else np.asarray(freqs_hz, dtype=float)
+    f = frequency_grid(0, 40, 2) if freqs_hz is None else np.asarray(freqs_hz, dtype=float)
     columns = {}
     omega = 2 * np.pi * f
     factor = {"x": np.ones_like(omega), "v": omega, "a": omega**2}[quantity]

@@ -7,15 +7,14 @@ import pytest
 
 from biodyn_ctrl import LumpedModel
 from biodyn_ctrl.body.standing import DOFS, standing_model, thesis_model
+from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
 from biodyn_ctrl.dynamics.modes.modal import damped_modes
 from biodyn_ctrl.dynamics.systems import to_statespace
 from biodyn_ctrl.errors import BiodynError
 from biodyn_ctrl.reproduction.response_tables import (
     SEGMENT_COLUMNS,
-    curve_grid,
     harmonic_response,
     natural_frequency_table,
-    report_grid,
     response_comparison,
     response_table,
     thesis_data_table,
@@ -37,19 +36,19 @@ def _spring(model, label):
     return next(e.value for e in model.springs if e.label == label)
 
 
-def test_report_grid_and_its_errors():
-    assert report_grid().tolist() == [float(f) for f in range(0, 41, 2)]
-    assert report_grid(1, 2, 0.25).tolist() == [1.0, 1.25, 1.5, 1.75, 2.0]
+def test_the_report_grid_and_its_errors():
+    """The report's coarse grid is the one builder's: 0-40 Hz in 2 Hz steps, refused where a step does not fit."""
+    assert frequency_grid(0, 40).tolist() == [float(f) for f in range(0, 41, 2)]
+    assert frequency_grid(1, 2, 0.25).tolist() == [1.0, 1.25, 1.5, 1.75, 2.0]
     for args, field in (
         ((0, 40, -2), "step"),
         ((0, 40, 0), "step"),
-        ((10, 10, 1), "fmax"),
         ((10, 5, 1), "fmax"),
         ((0, 40, 3), "step"),
         ((-1, 40, 1), "fmin"),
     ):
         with pytest.raises(BiodynError) as err:
-            report_grid(*args)
+            frequency_grid(*args)
         assert err.value.field == field
 
 
@@ -93,7 +92,7 @@ def test_thesis_response_tables_are_converted_to_mm():
     raw = thesis_data_table("table_7_2.csv")
     assert feet.loc[2.0, "X1 head (mm)"] == pytest.approx(raw.loc[1, "head"] / 100)  # 1.52 mm x 100
     assert hands.loc[2.0, "X6=X7 lower arms (mm)"] == pytest.approx(0.535)  # 5.35 mm x 10
-    assert feet.index.tolist() == report_grid().tolist()
+    assert feet.index.tolist() == frequency_grid(0, 40, 2).tolist()
     with pytest.raises(BiodynError, match="case"):
         thesis_response_table("knees")
     with pytest.raises(BiodynError, match="name"):
@@ -123,6 +122,11 @@ def test_natural_frequency_table(published, computed):
     assert heavy.loc[1, "damping ratio"] == pytest.approx(0.147, abs=1e-3)
     missing = heavy["damped natural frequency (Hz)"].isna()
     assert missing.any() and heavy.loc[missing, "note"].str.startswith("no oscillatory pole").all()
+
+
+def curve_grid(model, fmin, fmax):
+    """The report's fine grid: 0.02 Hz steps, refined at light modes (build_report)."""
+    return frequency_grid(fmin, fmax, points=int(round((fmax - fmin) / 0.02)) + 1, spacing="linear", resolve=model)
 
 
 def test_curve_grid_resolves_a_light_mode():

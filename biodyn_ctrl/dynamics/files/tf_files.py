@@ -9,7 +9,7 @@ records how far they and its zpk form are from the state space
 (``coefficient_relative_error``, ``zpk_relative_error``), and a
 :class:`~biodyn_ctrl.dynamics.frequency_domain.channels.CoefficientPrecisionWarning` says when to prefer
 the state-space matrices. CSV files hold the frequency response (frequency in Hz). The readers,
-:func:`read_json`, :func:`read_mat` and :func:`read_csv`, live in
+:func:`read_json`, :func:`read_mat` and :func:`read_response_csv`, live in
 :mod:`biodyn_ctrl.dynamics.files.tf_readback` (importable from here too).
 
 The ``.mat`` file is MATLAB v5 (read by MATLAB and GNU Octave with ``load``):
@@ -31,21 +31,20 @@ import numpy as np
 import scipy.io
 
 from biodyn_ctrl.dynamics.files.tf_readback import (
-    read_csv,
     read_json,
     read_mat,
+    read_response_csv,
 )  # the readers, with every value checked
 from biodyn_ctrl.dynamics.frequency_domain.channels import (
     MODE_BAND,
     RTOL,
     ChannelTF,
-    as_statespace,
     channel_tfs,
     channel_unit,
-    select_signals,
 )
-from biodyn_ctrl.dynamics.frequency_domain.solve import frequency_grid_hz, mode_band_rad_s, ss_response
-from biodyn_ctrl.dynamics.systems import signal_units
+from biodyn_ctrl.dynamics.frequency_domain.grids import frequencies_argument
+from biodyn_ctrl.dynamics.frequency_domain.solve import mode_band_rad_s, ss_response
+from biodyn_ctrl.dynamics.systems import as_system, signal_units
 from biodyn_ctrl.errors import BiodynError
 
 __all__ = [
@@ -58,7 +57,7 @@ __all__ = [
     "export_csv",
     "read_json",
     "read_mat",
-    "read_csv",
+    "read_response_csv",
 ]
 
 #: The export formats and their file suffixes.
@@ -71,32 +70,19 @@ CONVENTIONS = (
 )
 
 
-def _select(sys, inputs, outputs) -> tuple[control.StateSpace, list[str], list[str], list[int], list[int]]:
-    """The named system, the chosen input and output names, and their output rows and input columns."""
-    sys = as_statespace(sys, inputs)
-    inputs, outputs = select_signals(sys, inputs, outputs)
-    rows = [sys.output_labels.index(name) for name in outputs]
-    cols = [sys.input_labels.index(name) for name in inputs]
-    return sys, inputs, outputs, rows, cols
+def _select(model_or_system, inputs, outputs, excitation) -> tuple[control.StateSpace, list[str], list[str]]:
+    """The named sub-system of the chosen inputs and outputs (states and names kept), and those names."""
+    system = as_system(model_or_system, excitation=excitation, inputs=inputs, outputs=outputs)
+    return system, list(system.input_labels), list(system.output_labels)
 
 
-def _prepare(sys, inputs, outputs, rtol: float) -> tuple[control.StateSpace, list[ChannelTF]]:
+def _prepare(model_or_system, inputs, outputs, rtol: float, excitation) -> tuple[control.StateSpace, list[ChannelTF]]:
     """The selected sub-system (states kept, names kept) and its channels, output-major.
 
     What both writers of transfer functions store: :func:`_matrices` and :func:`_signals` of the
     sub-system, and the channels.
     """
-    sys, inputs, outputs, rows, cols = _select(sys, inputs, outputs)
-    sub = control.ss(
-        np.asarray(sys.A, float),
-        np.asarray(sys.B, float)[:, cols],
-        np.asarray(sys.C, float)[rows, :],
-        np.asarray(sys.D, float)[np.ix_(rows, cols)],
-        inputs=inputs,
-        outputs=outputs,
-        states=list(sys.state_labels),
-        name=sys.name,
-    )
+    sub, inputs, outputs = _select(model_or_system, inputs, outputs, excitation)
     return sub, channel_tfs(sub, inputs, outputs, rtol=rtol)  # shared work done once, one warning at most
 
 
@@ -128,17 +114,23 @@ def _pairs(values: np.ndarray) -> list[list[float]]:
     return [[float(v.real), float(v.imag)] for v in np.asarray(values, complex)]
 
 
-def export_json(sys, path, inputs=None, outputs=None, *, rtol: float = RTOL) -> Path:
+def export_json(
+    model_or_system, path, inputs=None, outputs=None, *, excitation: str | None = None, rtol: float = RTOL
+) -> Path:
     """Write the chosen channels and their state-space matrices as JSON.
 
     Parameters
     ----------
-    sys : control.StateSpace or LumpedModel
-        Named continuous-time system (``s`` in rad/s, time in s).
+    model_or_system : control.StateSpace or LumpedModel
+        Named continuous-time system (``s`` in rad/s, time in s), or a model
+        (:func:`~biodyn_ctrl.dynamics.systems.as_system`).
     path : str or Path
         The file to write.
     inputs, outputs : str or sequence of str, optional
         Signal names; default all of the system's.
+    excitation : {"force", "base"}, optional
+        For a model: default inferred from ``inputs`` (``F_…``: force, ``a_base``: base), and
+        ``"base"`` when none is named (:func:`~biodyn_ctrl.dynamics.excitation.infer_excitation`).
     rtol : float
         Relative error of a channel's coefficient form above which to warn.
 
@@ -162,7 +154,7 @@ def export_json(sys, path, inputs=None, outputs=None, *, rtol: float = RTOL) -> 
     >>> doc["channels"][0]["unit"], np.round(doc["channels"][0]["den"], 9).tolist()
     ('m/N', [1.0, 2.0, 400.0])
     """
-    sub, channels = _prepare(sys, inputs, outputs, rtol)
+    sub, channels = _prepare(model_or_system, inputs, outputs, rtol, excitation)
     signals = {kind: [{"name": n, "unit": u} for n, u in pairs] for kind, pairs in _signals(sub).items()}
     doc = {
         "format": "biodyn_ctrl transfer functions",
@@ -202,19 +194,25 @@ def _cellstr(names) -> np.ndarray:
     return cell
 
 
-def export_mat(sys, path, inputs=None, outputs=None, *, rtol: float = RTOL) -> Path:
+def export_mat(
+    model_or_system, path, inputs=None, outputs=None, *, excitation: str | None = None, rtol: float = RTOL
+) -> Path:
     """Write the chosen channels and their state-space matrices as a MATLAB v5 ``.mat`` file.
 
     The layout (see the module docstring) is read by MATLAB's and GNU Octave's ``load``.
 
     Parameters
     ----------
-    sys : control.StateSpace or LumpedModel
-        Named continuous-time system (``s`` in rad/s, time in s).
+    model_or_system : control.StateSpace or LumpedModel
+        Named continuous-time system (``s`` in rad/s, time in s), or a model
+        (:func:`~biodyn_ctrl.dynamics.systems.as_system`).
     path : str or Path
         The file to write.
     inputs, outputs : str or sequence of str, optional
         Signal names; default all of the system's.
+    excitation : {"force", "base"}, optional
+        For a model: default inferred from ``inputs`` (``F_…``: force, ``a_base``: base), and
+        ``"base"`` when none is named (:func:`~biodyn_ctrl.dynamics.excitation.infer_excitation`).
     rtol : float
         Relative error of a channel's coefficient form above which to warn.
 
@@ -238,7 +236,7 @@ def export_mat(sys, path, inputs=None, outputs=None, *, rtol: float = RTOL) -> P
     >>> np.round(data["den"][0, 0], 9).tolist(), str(data["InputName"][0, 0][0])
     ([[1.0, 2.0, 400.0]], 'F_m')
     """
-    sub, channels = _prepare(sys, inputs, outputs, rtol)
+    sub, channels = _prepare(model_or_system, inputs, outputs, rtol, excitation)
     ny, nu = sub.noutputs, sub.ninputs
     cells = {key: np.empty((ny, nu), dtype=object) for key in ("num", "den", "z", "p", "Unit")}
     k = np.zeros((ny, nu))
@@ -278,7 +276,9 @@ def _column_label(kind: str, ch_output: str, ch_input: str, unit: str) -> str:
     return f"{kind} {ch_output}/{ch_input} ({unit})"
 
 
-def export_csv(sys, path, inputs=None, outputs=None, *, freqs_hz=None) -> Path:
+def export_csv(
+    model_or_system, path, inputs=None, outputs=None, *, excitation: str | None = None, freqs_hz=None
+) -> Path:
     """Write the frequency response of the chosen channels as CSV (frequency in Hz).
 
     Columns: ``frequency (Hz)``, then for each channel ``|y/u| (unit)``,
@@ -287,14 +287,17 @@ def export_csv(sys, path, inputs=None, outputs=None, *, freqs_hz=None) -> Path:
 
     Parameters
     ----------
-    sys : control.StateSpace or LumpedModel
-        Named continuous-time system.
+    model_or_system : control.StateSpace or LumpedModel
+        Named continuous-time system, or a model (:func:`~biodyn_ctrl.dynamics.systems.as_system`).
     path : str or Path
         The file to write.
     inputs, outputs : str or sequence of str, optional
         Signal names; default all of the system's.
+    excitation : {"force", "base"}, optional
+        For a model: default inferred from ``inputs`` (``F_…``: force, ``a_base``: base), and
+        ``"base"`` when none is named (:func:`~biodyn_ctrl.dynamics.excitation.infer_excitation`).
     freqs_hz : None, tuple (fmin, fmax) or list/array
-        Frequencies in Hz (see :func:`~biodyn_ctrl.dynamics.frequency_domain.solve.frequency_grid_hz`);
+        Frequencies in Hz (see :func:`~biodyn_ctrl.dynamics.frequency_domain.grids.frequencies_argument`);
         default for a body model its whole-body band, 0.5-80 Hz, in 500 log-spaced points plus
         dense points at its lightly damped modes (the default of ``biodyn-ctrl export-tf``),
         for another system a range spanning its modes.
@@ -318,10 +321,9 @@ def export_csv(sys, path, inputs=None, outputs=None, *, freqs_hz=None) -> Path:
     >>> path.read_text().splitlines()[0]
     'frequency (Hz),|x_m/F_m| (m/N),phase x_m/F_m (deg),Re x_m/F_m (m/N),Im x_m/F_m (m/N)'
     """
-    band = getattr(sys, "frequency_band_hz", None)  # a body model's whole-body band
-    sys, inputs, outputs, rows, cols = _select(sys, inputs, outputs)
-    f = frequency_grid_hz(sys, freqs_hz, band_hz=band)
-    response = ss_response(sys, 2 * np.pi * f)[np.ix_(rows, cols)]
+    sub, inputs, outputs = _select(model_or_system, inputs, outputs, excitation)
+    f = frequencies_argument(freqs_hz, model_or_system)  # a body model's whole-body band, refined at light modes
+    response = ss_response(sub, 2 * np.pi * f)
     header = ["frequency (Hz)"]
     columns = [f]
     for a, out in enumerate(outputs):
@@ -381,13 +383,15 @@ def export_format(path, format: str | None = None, *, field: str = "path") -> st
     return by_suffix[suffix]
 
 
-def export(sys, path, format: str | None = None, inputs=None, outputs=None, **options) -> Path:
+def export(
+    model_or_system, path, format: str | None = None, inputs=None, outputs=None, *, excitation=None, **options
+) -> Path:
     """Export the chosen channels in ``format``, or the one the file suffix names.
 
     Parameters
     ----------
-    sys : control.StateSpace or LumpedModel
-        Named continuous-time system.
+    model_or_system : control.StateSpace or LumpedModel
+        Named continuous-time system, or a model (:func:`~biodyn_ctrl.dynamics.systems.as_system`).
     path : str or Path
         The file to write; its suffix (``.json``, ``.mat``, ``.csv``) gives the format
         when ``format`` is None.
@@ -395,6 +399,9 @@ def export(sys, path, format: str | None = None, inputs=None, outputs=None, **op
         The format.
     inputs, outputs : str or sequence of str, optional
         Signal names; default all of the system's.
+    excitation : {"force", "base"}, optional
+        For a model: default inferred from ``inputs`` (``F_…``: force, ``a_base``: base), and
+        ``"base"`` when none is named (:func:`~biodyn_ctrl.dynamics.excitation.infer_excitation`).
     **options
         ``rtol`` for json/mat, ``freqs_hz`` (Hz) for csv.
 
@@ -425,13 +432,13 @@ def export(sys, path, format: str | None = None, inputs=None, outputs=None, **op
     for key in options:
         if key not in allowed:
             raise BiodynError(key, options[key], f"is not an option of the {format} export; it takes {sorted(allowed)}")
-    matrices = [getattr(sys, name, None) for name in ("A", "B", "C", "D")]
+    matrices = [getattr(model_or_system, name, None) for name in ("A", "B", "C", "D")]
     if all(isinstance(m, np.ndarray) for m in matrices) and not all(np.all(np.isfinite(m)) for m in matrices):
         bad = next(name for name, m in zip("ABCD", matrices) if not np.all(np.isfinite(m)))
         raise BiodynError(
-            "sys",
-            getattr(sys, "name", "system"),
+            "model_or_system",
+            getattr(model_or_system, "name", "system"),
             f"has NaN or infinite entries in its {bad} matrix; "
             "check the model's values (a mass, spring or damper that is not a finite number)",
         )
-    return writer(sys, path, inputs, outputs, **options)
+    return writer(model_or_system, path, inputs, outputs, excitation=excitation, **options)

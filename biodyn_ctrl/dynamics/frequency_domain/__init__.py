@@ -2,8 +2,9 @@
 
 Modules::
 
-    responses     the front door: harmonic responses of models and systems -> FrequencyResponse
-    result        FrequencyResponse: complex amplitudes with units, tables, .plot()
+    responses     the front door frequency_response (models and systems -> FrequencyResponse) and its routes
+    result        FrequencyResponse: complex amplitudes with units, tables, .plot(), .to_control()
+    grids         frequency_grid: the one grid builder (linear steps that fit, log points, resolved peaks)
     solve         the batched solve of state-space responses that keeps its digits
     pole_residue  the modal route: poles, refined residues, one matrix product
     biodynamic    apparent mass, transmissibility, impedance, absorbed power (absolute coordinates)

@@ -45,7 +45,7 @@ import control
 import numpy as np
 
 from biodyn_ctrl.dynamics.frequency_domain.solve import mode_band_rad_s, relative_error, scaled_realisation, ss_response
-from biodyn_ctrl.dynamics.systems import select_names, signal_units
+from biodyn_ctrl.dynamics.systems import as_system, select_names, signal_units
 from biodyn_ctrl.errors import BiodynError
 from biodyn_ctrl.validation import finite_number
 
@@ -59,7 +59,6 @@ __all__ = [
     "conjugate_pairs",
     "channel_unit",
     "NAMED_RATIOS",
-    "as_statespace",
     "select_signals",
 ]
 
@@ -71,57 +70,16 @@ class CoefficientPrecisionWarning(UserWarning):
     """The num/den coefficient form of a channel does not reproduce its state-space response."""
 
 
-def as_statespace(system, inputs=None, excitation: str | None = None) -> control.StateSpace:
-    """A :class:`control.StateSpace` from a state-space system or a LumpedModel.
-
-    Parameters
-    ----------
-    system : control.StateSpace or LumpedModel
-        A named state-space system (returned as is) or a mechanical model, whose
-        ``to_statespace(excitation)`` is then called.
-    inputs : str or sequence of str, optional
-        The inputs wanted; used only to choose the excitation of a model.
-    excitation : {"force", "base"}, optional
-        For a model: ``"base"`` when the inputs include ``"a_base"``, else ``"force"``.
-
-    Returns
-    -------
-    control.StateSpace
-
-    Raises
-    ------
-    BiodynError
-        If ``system`` is neither.
-
-    Examples
-    --------
-    >>> from biodyn_ctrl import LumpedModel
-    >>> osc = LumpedModel({"m": 1.0}, [("m", "ground", 100.0)])
-    >>> as_statespace(osc, "a_base").input_labels
-    ['a_base']
-    """
-    if isinstance(system, control.StateSpace):
-        return system
-    if hasattr(system, "to_statespace") and hasattr(system, "dofs"):
-        if excitation is None:
-            wanted = [inputs] if isinstance(inputs, str) else list(inputs or ())
-            excitation = "base" if "a_base" in wanted else "force"
-        return system.to_statespace(excitation=excitation)
-    raise BiodynError(
-        "system", type(system).__name__, "must be a control.StateSpace or a LumpedModel (e.g. bd.standing_model())"
-    )
-
-
 def _names(field: str, wanted, available: list[str]) -> list[str]:
     return select_names(field, wanted, available, valid=f"the system's {field} are")
 
 
-def select_signals(sys: control.StateSpace, inputs=None, outputs=None) -> tuple[list[str], list[str]]:
+def select_signals(system: control.StateSpace, inputs=None, outputs=None) -> tuple[list[str], list[str]]:
     """Check input and output names against a system; ``None`` means all of them.
 
     Parameters
     ----------
-    sys : control.StateSpace
+    system : control.StateSpace
         A system with named inputs and outputs.
     inputs, outputs : str or sequence of str, optional
         Wanted signal names.
@@ -142,7 +100,7 @@ def select_signals(sys: control.StateSpace, inputs=None, outputs=None) -> tuple[
     >>> select_signals(sys, "F_m")
     (['F_m'], ['x_m'])
     """
-    return _names("inputs", inputs, list(sys.input_labels)), _names("outputs", outputs, list(sys.output_labels))
+    return _names("inputs", inputs, list(system.input_labels)), _names("outputs", outputs, list(system.output_labels))
 
 
 #: Ratios of signal units that have a name in words users know: (output unit, input unit) -> unit.
@@ -340,14 +298,18 @@ def conjugate_pairs(values, *, rtol: float = 1e-9) -> np.ndarray:
 MODE_BAND = (2**-0.5, 2**0.5)
 
 
-def _check_grid(sys: control.StateSpace) -> tuple[np.ndarray, np.ndarray, float, float]:
+def _check_grid(system: control.StateSpace) -> tuple[np.ndarray, np.ndarray, float, float]:
     """Log-spaced ω over the mode band (rad/s, :data:`MODE_BAND`) and every damped natural frequency in it."""
-    lo, hi = mode_band_rad_s(np.asarray(sys.A))
+    lo, hi = mode_band_rad_s(np.asarray(system.A))
     lo, hi = lo * MODE_BAND[0], hi * MODE_BAND[1]
-    poles = np.linalg.eigvals(np.asarray(sys.A)) if sys.nstates else np.array([])
-    damped = np.abs(poles.imag[poles.imag > 0])
+    poles = np.linalg.eigvals(np.asarray(system.A)) if system.nstates else np.array([])
+    undamped = np.abs(poles.real) <= 1e-9 * np.abs(poles)  # on the jω axis: the response is infinite there
+    damped = np.abs(poles.imag[(poles.imag > 0) & ~undamped])
     damped = damped[(damped >= lo) & (damped <= hi)]
     omega = np.unique(np.concatenate([np.logspace(math.log10(lo), math.log10(hi), 400), damped]))
+    on_axis = np.abs(poles[undamped & (poles.imag > 0)])
+    if on_axis.size:  # leave out the frequencies of undamped poles (and their round-off neighbourhood)
+        omega = omega[np.all(np.abs(omega[:, None] - on_axis[None, :]) > 1e-6 * on_axis[None, :], axis=1)]
     sample = (np.arange(omega.size) % 4 == 0) | np.isin(omega, damped)  # a quarter of the grid, and the modes
     return omega, sample, lo, hi
 
@@ -412,7 +374,7 @@ def _one_channel(
 
 
 def channel_tfs(
-    sys: control.StateSpace, inputs=None, outputs=None, *, rtol: float = RTOL, warn: bool = True
+    system: control.StateSpace, inputs=None, outputs=None, *, rtol: float = RTOL, warn: bool = True
 ) -> list[ChannelTF]:
     """The transfer functions of many channels at once, output-major, with at most one warning.
 
@@ -424,7 +386,7 @@ def channel_tfs(
 
     Parameters
     ----------
-    sys : control.StateSpace
+    system : control.StateSpace
         Continuous-time system with named inputs and outputs; ``s`` in rad/s.
     inputs, outputs : str or sequence of str, optional
         Signal names; default all of the system's.
@@ -455,17 +417,17 @@ def channel_tfs(
     >>> [(tf.output, tf.unit, tf.order) for tf in channel_tfs(osc)]
     [('x_m', 'm/N', 2), ('a_m', '(m/s^2)/N', 2)]
     """
-    if not isinstance(sys, control.StateSpace):
-        raise BiodynError("sys", type(sys).__name__, "must be a control.StateSpace (e.g. model.to_statespace())")
-    if control.isdtime(sys, strict=True):
-        raise BiodynError("sys.dt", sys.dt, "must be a continuous-time system (dt = 0)")
+    if not isinstance(system, control.StateSpace):
+        raise BiodynError("system", type(system).__name__, "must be a control.StateSpace (e.g. model.to_statespace())")
+    if control.isdtime(system, strict=True):
+        raise BiodynError("system.dt", system.dt, "must be a continuous-time system (dt = 0)")
     if not finite_number("rtol", rtol, "") > 0:
         raise BiodynError("rtol", rtol, "must be a positive relative error, e.g. 1e-6")
-    inputs, outputs = select_signals(sys, inputs, outputs)
-    rows, cols = [sys.output_labels.index(o) for o in outputs], [sys.input_labels.index(i) for i in inputs]
-    As, Bs, Cs, D, omega0 = scaled_realisation(sys)
+    inputs, outputs = select_signals(system, inputs, outputs)
+    rows, cols = [system.output_labels.index(o) for o in outputs], [system.input_labels.index(i) for i in inputs]
+    As, Bs, Cs, D, omega0 = scaled_realisation(system)
     Bs, Cs, D = Bs[:, cols], Cs[rows, :], D[np.ix_(rows, cols)]
-    omega, sample, lo, hi = _check_grid(sys)
+    omega, sample, lo, hi = _check_grid(system)
     s_hat = 1j * omega / omega0
     reference, bound = ss_response(control.ss(As, Bs, Cs, D), omega / omega0, error_bound=True)
     # judge only where the reference itself is known to a tenth of rtol (not where it is round-off)
@@ -519,7 +481,9 @@ def _warn_precision(results: list[ChannelTF], rtol: float, f_lo: float, f_hi: fl
     warnings.warn(message, CoefficientPrecisionWarning, stacklevel=3)
 
 
-def channel_tf(sys: control.StateSpace, input: str, output: str, *, rtol: float = RTOL, warn: bool = True) -> ChannelTF:
+def channel_tf(
+    model_or_system, input: str, output: str, *, excitation: str | None = None, rtol: float = RTOL, warn: bool = True
+) -> ChannelTF:
     """The transfer function ``output/input`` of a named state-space system.
 
     The channel is reduced to a minimal realisation (slycot ``tb01pd``) after
@@ -537,10 +501,13 @@ def channel_tf(sys: control.StateSpace, input: str, output: str, *, rtol: float 
 
     Parameters
     ----------
-    sys : control.StateSpace
-        Continuous-time system with named inputs and outputs; ``s`` in rad/s.
+    model_or_system : control.StateSpace or LumpedModel
+        Continuous-time system with named inputs and outputs (``s`` in rad/s), or a model
+        (:func:`~biodyn_ctrl.dynamics.systems.as_system`).
     input, output : str
         Signal names, e.g. ``"F_feet"`` and ``"a_head"``.
+    excitation : {"force", "base"}, optional
+        For a model; default inferred from ``input`` (``F_…``: force, ``a_base``: base).
     rtol : float
         Relative error of the coefficient form above which to warn.
     warn : bool
@@ -574,5 +541,6 @@ def channel_tf(sys: control.StateSpace, input: str, output: str, *, rtol: float 
     >>> control.zpk(tf.zeros, tf.poles, tf.gain).poles().tolist()
     [(-1+19.974984355438178j), (-1-19.974984355438178j)]
     """
-    (result,) = channel_tfs(sys, [input], [output], rtol=rtol, warn=warn)
+    system = as_system(model_or_system, excitation=excitation, inputs=[input], outputs=[output])
+    (result,) = channel_tfs(system, [input], [output], rtol=rtol, warn=warn)
     return result

@@ -1,4 +1,13 @@
-"""Steady-state harmonic response, by the thesis's matrix-inverse method and by state space.
+"""Steady-state harmonic responses: the front door :func:`frequency_response` and its routes.
+
+:func:`frequency_response` takes a model or a python-control system (through
+:func:`~biodyn_ctrl.dynamics.systems.as_system`, the one model contract), the inputs and outputs
+by name, an excitation (``None``: inferred, :func:`~biodyn_ctrl.dynamics.excitation.infer_excitation`)
+and an ``algorithm``, and returns a :class:`FrequencyResponse` (``.to_control()`` gives a
+:class:`control.FrequencyResponseData`). The other entry points are kept for what they are for:
+:func:`matrix_inverse_response` is the thesis's method, kept for the reproduction;
+:func:`force_response` is the thesis's load case (one force input, every dof), a thin wrapper;
+:func:`statespace_response` is the state-space route of a python-control system, a thin wrapper.
 
 Matrix-inverse method (thesis Chapter 6.2, eqs. 6.2–6.4)
     For a force ``f sin ωt`` the response is ``x(t) = A sin ωt + B cos ωt``.
@@ -30,7 +39,7 @@ State space
       rigid-body mode.
 
     ``algorithm="auto"`` (the default) takes the modal route wherever its check passes and
-    the solve elsewhere. python-control itself uses a Hessenberg reduction (SLICOT TB05AD);
+    the solve elsewhere; ``algorithm="matrix-inverse"`` takes the thesis's method above. python-control itself uses a Hessenberg reduction (SLICOT TB05AD);
     ``benchmarks/bench_frequency.py`` compares the speed and the accuracy of all of them.
 
 Phase convention: the phase is ``angle(X)`` in degrees, so an input ``F sin ωt``
@@ -41,146 +50,30 @@ No Python loop runs over frequencies.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import scipy.linalg
 
+from biodyn_ctrl.body.elements import check_model, is_model
+from biodyn_ctrl.dynamics.excitation import infer_excitation
 from biodyn_ctrl.dynamics.frequency_domain.pole_residue import MAX_CONDITION, MODAL_RTOL, pole_residue_form
 from biodyn_ctrl.dynamics.frequency_domain.result import FrequencyResponse
-from biodyn_ctrl.dynamics.frequency_domain.solve import refine_at_poles, ss_response
-from biodyn_ctrl.dynamics.systems import select_names, to_statespace
+from biodyn_ctrl.dynamics.frequency_domain.solve import ss_response
+from biodyn_ctrl.dynamics.systems import as_system, select_names, system_name, to_statespace
 from biodyn_ctrl.errors import BiodynError
-from biodyn_ctrl.validation import finite_number, frequencies_hz, frequency_count, real_array
+from biodyn_ctrl.validation import frequencies_hz, real_array
 
 __all__ = [
     "POINTWISE_RTOL",
+    "ALGORITHMS",
     "FrequencyResponse",
-    "frequency_grid",
-    "fitting_step_hz",
+    "frequency_response",
     "matrix_inverse_response",
     "statespace_response",
-    "frequency_response",
     "force_response",
 ]
 
-#: How much finer than the preferred step a default step may be: 1-2-5 steps down to 1/100 of it.
-FINEST_FITTING_FRACTION = 0.01
-
-
-def _whole_steps(count: float) -> bool:
-    """Whether ``count = span / step`` is a whole number, to the round-off :func:`frequency_grid` allows."""
-    return abs(count - round(count)) <= 1e-9 * max(count, 1.0)
-
-
-def fitting_step_hz(fmin_hz: float, fmax_hz: float, preferred_hz: float = 2.0) -> float:
-    """The step in Hz of a default grid over ``fmin_hz``–``fmax_hz``: one that fits the range exactly.
-
-    ``preferred_hz`` (the thesis's 2 Hz) where the span is a whole number of it; else the
-    largest step of the 1-2-5 series below it (1, 0.5, 0.2, 0.1 … down to 1/100 of it)
-    that divides the span; else the span in equal steps no wider than ``preferred_hz``.
-    So a default grid never refuses a range: ``1``–``10`` Hz gets 1 Hz steps. Nothing is
-    checked here (a non-finite or empty span gets ``preferred_hz`` back, and
-    :func:`frequency_grid` refuses the range itself).
-
-    Parameters
-    ----------
-    fmin_hz, fmax_hz : float
-        First and last frequency in Hz.
-    preferred_hz : float, optional
-        The step wanted where it fits, Hz (positive); default 2.
-
-    Returns
-    -------
-    float
-        The step in Hz, at most ``preferred_hz``.
-
-    Examples
-    --------
-    >>> fitting_step_hz(0, 40), fitting_step_hz(1, 10), fitting_step_hz(0.5, 20), fitting_step_hz(3, 7.7)
-    (2.0, 1.0, 0.5, 0.1)
-    >>> round(fitting_step_hz(1.234, 10), 12)  # no 1-2-5 step fits: 5 equal steps
-    1.7532
-    """
-    span = float(fmax_hz) - float(fmin_hz)
-    preferred = float(preferred_hz)
-    if not (math.isfinite(span) and span > 0 and preferred > 0) or _whole_steps(span / preferred):
-        return preferred
-    decade = 10.0 ** math.floor(math.log10(preferred))
-    candidates = sorted({m * decade * 10.0**-k for k in range(4) for m in (5.0, 2.0, 1.0)}, reverse=True)
-    for step in candidates:
-        if FINEST_FITTING_FRACTION * preferred <= step < preferred and _whole_steps(span / step):
-            return step
-    return span / math.ceil(span / preferred)
-
-
-def frequency_grid(fmin_hz: float, fmax_hz: float, step_hz: float, *, resolve=None) -> np.ndarray:
-    """Equally spaced frequencies from ``fmin_hz`` to ``fmax_hz`` inclusive, in Hz, optionally resolving peaks.
-
-    Parameters
-    ----------
-    fmin_hz, fmax_hz : float
-        First and last frequency in Hz, ``0 ≤ fmin_hz ≤ fmax_hz``.
-    step_hz : float
-        Spacing in Hz; ``fmax_hz − fmin_hz`` must be a whole number of steps.
-    resolve : LumpedModel, control.StateSpace or sequence of them, optional
-        Add dense points around every lightly damped mode of these systems whose
-        half-power band is narrower than ten steps (201 points over ``fn ± 20 ζ fn``),
-        so that a curve drawn on the grid shows each peak at its true height.
-
-    Returns
-    -------
-    numpy.ndarray
-        The grid in Hz (strictly increasing).
-
-    Raises
-    ------
-    BiodynError
-        For non-finite or negative values, ``fmax_hz < fmin_hz``, a non-positive
-        step, or a span that is not a whole number of steps (nothing is rounded).
-
-    Examples
-    --------
-    >>> frequency_grid(0, 40, 2)[[0, 1, -1]].tolist()
-    [0.0, 2.0, 40.0]
-
-    The preset body's fundamental (2.09 Hz, ζ ≈ 0.001) is narrower than a 0.02 Hz step:
-
-    >>> from biodyn_ctrl import standing_model
-    >>> len(frequency_grid(0.5, 40, 0.02)), len(frequency_grid(0.5, 40, 0.02, resolve=standing_model()))
-    (1976, 3986)
-    """
-    values = {}
-    for field, value in (("fmin", fmin_hz), ("fmax", fmax_hz), ("step", step_hz)):
-        values[field] = finite_number(field, value, "Hz")
-        if values[field] < 0:
-            raise BiodynError(field, value, "must be a finite, non-negative frequency in Hz")
-    fmin, fmax, step = values["fmin"], values["fmax"], values["step"]
-    if fmax < fmin:
-        raise BiodynError("fmax", fmax_hz, f"must not be below fmin = {fmin} Hz")
-    if step <= 0:
-        raise BiodynError("step", step_hz, "must be positive (in Hz)")
-    count = (fmax - fmin) / step
-    frequency_count("step", step_hz, count + 1, fix=f"use a larger step or a narrower span than {fmin:g}-{fmax:g} Hz")
-    if not _whole_steps(count):
-        raise BiodynError("step", step_hz, f"the span {fmin}–{fmax} Hz is not a whole number of steps")
-    frequencies_hz("fmax", fmax)  # not beyond where w^2 overflows
-    grid = np.linspace(fmin, fmax, int(round(count)) + 1)
-    if resolve is None:
-        return grid
-    systems = resolve if isinstance(resolve, (list, tuple)) else [resolve]
-    for system in systems:
-        if hasattr(system, "to_statespace") and hasattr(system, "dofs"):
-            system = to_statespace(system)
-        if not hasattr(system, "A"):
-            raise BiodynError("resolve", type(system).__name__, "give a LumpedModel or control.StateSpace (or a list)")
-        grid = np.union1d(
-            grid,
-            refine_at_poles(
-                np.asarray(system.A), np.linspace(fmin, fmax, int(round(count)) + 1), points_per_peak=201, widths=20.0
-            ),
-        )
-    return grid
+#: The routes :func:`frequency_response` takes: the state-space ones and the thesis's method.
+ALGORITHMS = ("auto", "modal", "solve", "matrix-inverse")
 
 
 def _freqs(freqs_hz) -> np.ndarray:
@@ -252,7 +145,12 @@ def _scaled(response: np.ndarray, amplitudes: np.ndarray | None) -> np.ndarray:
 def matrix_inverse_response(
     model, freqs_hz, inputs=None, *, outputs=None, amplitude=None, as_printed: bool = False
 ) -> FrequencyResponse:
-    """Harmonic force response by the thesis's matrix-inverse method (eqs. 6.2–6.4).
+    """Harmonic force response by the thesis's matrix-inverse method (eqs. 6.2–6.4), kept for the reproduction.
+
+    The route of :func:`frequency_response` with ``algorithm="matrix-inverse"``: the real
+    ``2n × 2n`` system of eq. 6.4 solved for all frequencies at once. It takes force inputs of
+    a model only, and ``as_printed=True`` solves the system with the sign the thesis prints (see
+    the module notes). For anything else, call :func:`frequency_response`.
 
     Parameters
     ----------
@@ -293,6 +191,7 @@ def matrix_inverse_response(
     >>> bool(np.isclose(x, 1 / (1j * 10 * 2)))
     True
     """
+    check_model(model)
     freqs = _freqs(freqs_hz)
     force_names = model.force_inputs()
     inputs = _names("inputs", inputs, force_names, force_names)
@@ -301,7 +200,7 @@ def matrix_inverse_response(
     amplitudes = _amplitudes(amplitude, len(inputs))
     omega = 2 * np.pi * freqs
     if not as_printed:
-        refuse_on_poles(to_statespace(model).A, omega)
+        refuse_on_poles(to_statespace(model, "force").A, omega)
 
     n = model.n
     dynamic = model.K[None, :, :] - omega[:, None, None] ** 2 * model.M[None, :, :]  # K − ω²M
@@ -324,7 +223,8 @@ def matrix_inverse_response(
         rows.append(factor[kind][:, None] * displacement[:, model.index(dof), :])
     response = np.stack(rows, axis=1)
     method = "matrix-inverse (as printed)" if as_printed else "matrix-inverse"
-    return FrequencyResponse(freqs, _scaled(response, amplitudes), tuple(outputs), tuple(inputs), amplitudes, method)
+    scaled = _scaled(response, amplitudes)
+    return FrequencyResponse(freqs, scaled, tuple(outputs), tuple(inputs), amplitudes, method, name=system_name(model))
 
 
 #: Largest rounding-error bound of a modal value, relative to the value, that ``algorithm="auto"``
@@ -333,7 +233,11 @@ POINTWISE_RTOL = 1e-8
 
 
 def statespace_response(system, freqs_hz, *, amplitude=None, algorithm: str = "auto") -> FrequencyResponse:
-    """``C (jωI − A)⁻¹ B + D`` of a state-space system at all frequencies at once.
+    """``C (jωI − A)⁻¹ B + D`` of a state-space system at all frequencies at once: a thin wrapper.
+
+    Kept for code written before the front door: the same as
+    ``frequency_response(system, freqs_hz, amplitude=amplitude, algorithm=algorithm)``
+    (:func:`frequency_response`), every input and output of ``system``.
 
     Parameters
     ----------
@@ -344,15 +248,7 @@ def statespace_response(system, freqs_hz, *, amplitude=None, algorithm: str = "a
     amplitude : float or sequence of float, optional
         Input amplitude(s) in the inputs' units; default: response per unit input.
     algorithm : {"auto", "modal", "solve"}
-        ``"modal"``: the pole-residue form (tens of times faster than the solve for many
-        frequencies and channels, accurate to about 1e-8 of each channel's largest value;
-        refused where its check at the natural frequencies fails, e.g. for a rigid-body
-        mode); ``"solve"``: the batched LU solve (robust, every value to about 1e-12 of
-        itself); ``"auto"`` (default): the modal form where its check passes, with every
-        value whose rounding-error bound (:meth:`~.pole_residue.PoleResidue.error_bound`)
-        exceeds :data:`POINTWISE_RTOL` of the value computed again by the solve -- far above
-        the modes of a long chain the modal sum cancels by many decades -- else the solve.
-        ``"eig"`` is accepted as the former name of ``"modal"``.
+        As in :func:`frequency_response`.
 
     Returns
     -------
@@ -362,9 +258,7 @@ def statespace_response(system, freqs_hz, *, amplitude=None, algorithm: str = "a
     Raises
     ------
     BiodynError
-        For bad frequencies or amplitudes, a discrete-time system, a frequency on an
-        undamped pole, an unknown algorithm, or ``"modal"`` where the modal form fails
-        its check.
+        As :func:`frequency_response`.
 
     Examples
     --------
@@ -374,10 +268,11 @@ def statespace_response(system, freqs_hz, *, amplitude=None, algorithm: str = "a
     >>> bool(np.allclose(h, [1.0, 2 / (2j + 2)]))
     True
     """
-    if algorithm == "eig":  # the former name of the modal route
-        algorithm = "modal"
-    if algorithm not in ("auto", "modal", "solve"):
-        raise BiodynError("algorithm", algorithm, "must be 'auto', 'modal' or 'solve'")
+    return frequency_response(system, freqs_hz, amplitude=amplitude, algorithm=algorithm)
+
+
+def _statespace_route(system, freqs_hz, amplitude, algorithm: str) -> FrequencyResponse:
+    """The state-space routes of :func:`frequency_response` (``algorithm`` checked there)."""
     if not system.isctime():
         raise BiodynError("system", system.name, "must be continuous-time")
     freqs = _freqs(freqs_hz)
@@ -421,65 +316,120 @@ def statespace_response(system, freqs_hz, *, amplitude=None, algorithm: str = "a
         tuple(system.input_labels),
         amplitudes,
         method,
+        name=str(system.name),
     )
 
 
 def frequency_response(
-    model, freqs_hz, excitation: str = "force", *, inputs=None, outputs=None, amplitude=None, method="state-space"
+    model_or_system,
+    freqs_hz,
+    *,
+    inputs=None,
+    outputs=None,
+    excitation: str | None = None,
+    amplitude=None,
+    algorithm: str = "auto",
 ) -> FrequencyResponse:
-    """Response of a model's named outputs to its named inputs, by either method.
+    """The steady-state frequency response of a model or a system: the front door.
 
     Parameters
     ----------
-    model : LumpedModel
-        The mechanical model.
+    model_or_system : LumpedModel, control.StateSpace or object with to_statespace()
+        A mechanical model, or a continuous-time python-control system with named signals
+        (time in s), through :func:`~biodyn_ctrl.dynamics.systems.as_system`.
     freqs_hz : array_like
-        Frequencies in Hz (≥ 0).
-    excitation : {"force", "base"}
-        As in :func:`biodyn_ctrl.dynamics.systems.to_statespace`.
-    inputs, outputs : sequence of str, optional
-        Signal names; defaults: every input, and every ``x_<dof>`` (force) or
-        ``a_<dof>`` (base).
+        Frequencies in Hz (≥ 0); ω = 2πf rad/s inside.
+    inputs, outputs : str or sequence of str, optional
+        Signal names. Defaults: every input of the excitation (force: every ``F_<dof>`` and
+        input group; base: ``a_base``); for a model every ``x_<dof>`` (force) or ``a_<dof>``
+        (base), for a system all its outputs.
+    excitation : {"force", "base"}, optional
+        For a model: as given, else inferred from ``inputs`` (``F_…``: force, ``a_base``:
+        base), else ``"base"``, the platform under the body
+        (:func:`~biodyn_ctrl.dynamics.excitation.infer_excitation`). A system has its own inputs.
     amplitude : float or sequence of float, optional
-        Input amplitude(s) in N (force) or m/s² (``a_base``); default per unit input.
-    method : {"state-space", "matrix-inverse"}
-        The matrix-inverse method handles force excitation only.
+        Input amplitude(s) in N (forces; an input group applies it at each of its dofs) or
+        m/s² (``a_base``); default: response per unit input.
+    algorithm : {"auto", "modal", "solve", "matrix-inverse"}
+        ``"modal"``: the pole-residue form (tens of times faster than the solve for many
+        frequencies and channels, accurate to about 1e-8 of each channel's largest value;
+        refused where its check at the natural frequencies fails, e.g. for a rigid-body
+        mode); ``"solve"``: the batched LU solve (robust, every value to about 1e-12 of
+        itself); ``"auto"`` (default): the modal form where its check passes, with every
+        value whose rounding-error bound (:meth:`~.pole_residue.PoleResidue.error_bound`)
+        exceeds :data:`POINTWISE_RTOL` of the value computed again by the solve, else the
+        solve; ``"matrix-inverse"``: the thesis's method (eqs. 6.2–6.4,
+        :func:`matrix_inverse_response`), force inputs of a model only. ``"eig"`` is accepted
+        as the former name of ``"modal"``.
 
     Returns
     -------
     FrequencyResponse
+        Complex amplitudes per output and input, with units; ``.to_control()`` gives a
+        :class:`control.FrequencyResponseData`.
 
     Raises
     ------
     BiodynError
-        For an unknown method or excitation, or any invalid argument.
+        For something that is no model or system, bad frequencies, names or amplitudes, an
+        excitation that does not match the inputs, a discrete-time system, a frequency on an
+        undamped pole, an unknown algorithm, ``"modal"`` where the modal form fails its
+        check, or ``"matrix-inverse"`` for a system or base excitation.
 
     Examples
     --------
-    Transmissibility of a base-excited oscillator is 1 at 0 Hz:
+    Transmissibility of a base-excited oscillator is 1 at 0 Hz (no inputs named: the platform):
 
     >>> from biodyn_ctrl import LumpedModel
     >>> osc = LumpedModel({"m": 1.0}, [("m", "ground", 100.0)], [("m", "ground", 2.0)])
-    >>> frf = frequency_response(osc, [0.0], "base", outputs=["a_m", "F_base"])
+    >>> frf = frequency_response(osc, [0.0], outputs=["a_m", "F_base"])
     >>> round(float(frf.amplitude("a_m")[0]), 12), round(float(frf.amplitude("F_base")[0]), 12), frf.unit("F_base")
     (1.0, 1.0, 'kg')
+
+    A force named is a force response; both routes agree:
+
+    >>> x = frequency_response(osc, [1.0], inputs="F_m").complex("x_m")
+    >>> y = frequency_response(osc, [1.0], inputs="F_m", algorithm="matrix-inverse").complex("x_m")
+    >>> bool(np.allclose(x, y, rtol=1e-12))
+    True
     """
-    if method not in ("state-space", "matrix-inverse"):
-        raise BiodynError("method", method, "must be 'state-space' or 'matrix-inverse'")
-    if outputs is None:
-        outputs = [f"{'x' if excitation == 'force' else 'a'}_{d}" for d in model.dofs]
-    if method == "matrix-inverse":
-        if excitation != "force":
-            raise BiodynError("method", method, "the matrix-inverse method handles excitation='force' only")
-        return matrix_inverse_response(model, freqs_hz, inputs, outputs=outputs, amplitude=amplitude)
-    system = to_statespace(model, excitation, inputs=inputs, outputs=outputs)
-    return statespace_response(system, freqs_hz, amplitude=amplitude)
+    if algorithm == "eig":  # the former name of the modal route
+        algorithm = "modal"
+    if not isinstance(algorithm, str) or algorithm not in ALGORITHMS:
+        raise BiodynError("algorithm", algorithm, f"must be one of {list(ALGORITHMS)}")
+    model = is_model(model_or_system)
+    if model and outputs is None:
+        kind = infer_excitation(excitation, inputs)
+        outputs = [f"{'x' if kind == 'force' else 'a'}_{d}" for d in model_or_system.dofs]
+    if algorithm == "matrix-inverse":
+        if not model:
+            raise BiodynError(
+                "algorithm",
+                algorithm,
+                "the thesis's matrix-inverse method takes a LumpedModel (M, K, C); use 'auto' for a python-control "
+                "system",
+            )
+        if infer_excitation(excitation, inputs) != "force":
+            raise BiodynError(
+                "algorithm",
+                algorithm,
+                "the matrix-inverse method handles excitation='force' only; name force inputs (inputs='F_feet') or "
+                "give excitation='force'",
+            )
+        return matrix_inverse_response(model_or_system, freqs_hz, inputs, outputs=outputs, amplitude=amplitude)
+    system = as_system(model_or_system, excitation=excitation, inputs=inputs, outputs=outputs)
+    return _statespace_route(system, freqs_hz, amplitude, algorithm)
 
 
 def force_response(
-    model, input_name: str, freqs_hz, *, amplitude: float = 1.0, quantities=("x", "a"), method="matrix-inverse"
+    model, input_name: str, freqs_hz, *, amplitude: float = 1.0, quantities=("x", "a"), algorithm="matrix-inverse"
 ) -> FrequencyResponse:
-    """Displacement (and acceleration) of every dof for one force input at ``amplitude`` N.
+    """Displacement (and acceleration) of every dof for one force input: the thesis's load case, a thin wrapper.
+
+    ``frequency_response(model, freqs_hz, inputs=[input_name], outputs=[every x_<dof>, then
+    every a_<dof>], excitation="force", amplitude=amplitude, algorithm=algorithm)``
+    (:func:`frequency_response`):
+    the layout of Tables 7.2/7.3 (100 N on each foot or hand, every segment).
 
     Parameters
     ----------
@@ -494,8 +444,8 @@ def force_response(
         and m/s².
     quantities : sequence of {"x", "v", "a"}
         Which motions to return for every dof, in this order.
-    method : {"matrix-inverse", "state-space"}
-        Route of the computation (they agree to round-off).
+    algorithm : {"matrix-inverse", "auto", "modal", "solve"}
+        Route of the computation (they agree to round-off); default the thesis's method.
 
     Returns
     -------
@@ -510,6 +460,7 @@ def force_response(
     >>> float(frf.amplitude("x_m")[0]), frf.outputs
     (0.1, ('x_m', 'a_m'))
     """
+    check_model(model)
     if isinstance(quantities, str):
         quantities = [quantities]
     if not isinstance(quantities, (list, tuple)) or not quantities:
@@ -519,5 +470,11 @@ def force_response(
             raise BiodynError("quantities", q, "use 'x' (m), 'v' (m/s) or 'a' (m/s^2)")
     outputs = [f"{q}_{d}" for q in quantities for d in model.dofs]
     return frequency_response(
-        model, freqs_hz, "force", inputs=[input_name], outputs=outputs, amplitude=amplitude, method=method
+        model,
+        freqs_hz,
+        inputs=[input_name],
+        outputs=outputs,
+        excitation="force",
+        amplitude=amplitude,
+        algorithm=algorithm,
     )

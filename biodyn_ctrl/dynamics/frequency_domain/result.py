@@ -1,9 +1,12 @@
 """The result of a steady-state frequency response: :class:`FrequencyResponse`.
 
 Complex amplitudes per output and input over a grid in Hz, with accessors
-(amplitude, phase in degrees, unit) and :meth:`FrequencyResponse.table`, the layout
+(amplitude, phase in degrees, unit), :meth:`FrequencyResponse.table`, the layout
 of the thesis's Tables 7.2/7.3 (rows = frequencies, columns per output, units in
-the column names). Computed by :mod:`biodyn_ctrl.dynamics.frequency_domain.responses`.
+the column names), and :meth:`FrequencyResponse.to_control`, the same values as a
+python-control :class:`~control.FrequencyResponseData` (frequencies in rad/s, as
+python-control expects). Computed by :func:`biodyn_ctrl.frequency_response`
+(:mod:`biodyn_ctrl.dynamics.frequency_domain.responses`).
 """
 
 from __future__ import annotations
@@ -52,6 +55,8 @@ class FrequencyResponse:
         ``"W/(m/s^2)^2"``); see :mod:`biodyn_ctrl.dynamics.frequency_domain.biodynamic`. Without one, the unit
         is the ratio of the signals' units in words (:func:`~biodyn_ctrl.dynamics.frequency_domain.channels.channel_unit`:
         ``"kg"`` for force per acceleration, ``"1"`` for acceleration per acceleration).
+    name : str
+        The system's name (python-control's identifier of the model), empty when unknown.
     """
 
     freqs_hz: np.ndarray
@@ -62,6 +67,7 @@ class FrequencyResponse:
     method: str = ""
     quantity: str = ""
     units: Mapping[str, str] | None = None
+    name: str = ""
 
     def __post_init__(self):
         expected = (len(self.freqs_hz), len(self.outputs), len(self.inputs))
@@ -173,7 +179,7 @@ class FrequencyResponse:
         >>> from biodyn_ctrl import LumpedModel
         >>> from biodyn_ctrl.dynamics.frequency_domain.responses import frequency_response, matrix_inverse_response
         >>> osc = LumpedModel({"m": 1.0}, [("m", "ground", 100.0)])
-        >>> frequency_response(osc, [1.0], "base", outputs=["z_m"]).unit("z_m")
+        >>> frequency_response(osc, [1.0], outputs=["z_m"]).unit("z_m")
         'm/(m/s^2)'
         """
         _, j = self._pick(output, input)
@@ -182,6 +188,50 @@ class FrequencyResponse:
         if self.amplitudes is not None:
             return signal_units(output)
         return channel_unit(signal_units(output, "1"), signal_units(self.inputs[j], "1"))
+
+    def to_control(self):
+        """The response as a python-control :class:`~control.FrequencyResponseData`, frequencies in rad/s.
+
+        The values are :attr:`response` (at :attr:`amplitudes` when they were given), laid out
+        as python-control does, ``(outputs, inputs, frequencies)``, with the signal names and
+        ``omega = 2π freqs_hz`` sorted ascending; so its own methods work on it
+        (``.magnitude``, ``.phase``, ``.eval(omega)``, ``control.bode_plot``, arithmetic with
+        other responses on the same frequencies).
+
+        Returns
+        -------
+        control.FrequencyResponseData
+
+        Raises
+        ------
+        BiodynError
+            For a frequency listed twice (python-control needs distinct frequencies).
+
+        Examples
+        --------
+        >>> from biodyn_ctrl import LumpedModel
+        >>> from biodyn_ctrl.dynamics.frequency_domain.responses import frequency_response
+        >>> osc = LumpedModel({"m": 1.0}, [("m", "ground", 100.0)], [("m", "ground", 2.0)])
+        >>> frd = frequency_response(osc, [1.0, 2.0], inputs="F_m", outputs="x_m").to_control()
+        >>> frd.input_labels, frd.output_labels, (frd.omega / (2 * np.pi)).tolist()
+        (['F_m'], ['x_m'], [1.0, 2.0])
+        """
+        import control
+
+        freqs = np.asarray(self.freqs_hz, dtype=float)
+        order = np.argsort(freqs, kind="stable")
+        if freqs.size > 1 and np.any(np.diff(freqs[order]) == 0):
+            repeated = float(freqs[order][np.flatnonzero(np.diff(freqs[order]) == 0)[0]])
+            raise BiodynError(
+                "freqs_hz", repeated, "is listed twice; python-control needs distinct frequencies (drop the repeat)"
+            )
+        return control.frd(
+            np.moveaxis(np.asarray(self.response)[order], 0, -1),
+            2 * np.pi * freqs[order],
+            inputs=list(self.inputs),
+            outputs=list(self.outputs),
+            name=self.name or None,
+        )
 
     def plot(self, path=None, **options):
         """Draw the response: amplitude (and phase) against frequency, unit in words.

@@ -5,8 +5,8 @@ model (displacements in m, velocities in m/s) loses digits wherever the response
 is small compared with the states, e.g. across a long chain of masses above its
 modes. :func:`ss_response` first scales time by the geometric mean ω0 of the mode
 frequencies and balances the states (:func:`scipy.linalg.matrix_balance`), then
-does one batched LU solve for all frequencies. Frequencies are in Hz at the user
-side (:func:`frequency_grid_hz`, :func:`frequency_response`) and in rad/s inside.
+does one batched LU solve for all frequencies. Frequencies are in rad/s here; the user's
+side, in Hz, is :func:`biodyn_ctrl.frequency_response` and :func:`biodyn_ctrl.frequency_grid`.
 
 Where a response is far smaller than the terms that make it, double precision cannot
 hold it: the absolute acceleration of the head on a platform shaking at 300 Hz is the
@@ -29,20 +29,17 @@ import control
 import numpy as np
 import scipy.linalg
 
-from biodyn_ctrl.errors import BiodynError
-from biodyn_ctrl.validation import MAX_FREQUENCIES, WHOLE_BODY_BAND_HZ, frequencies_hz, frequency_count
+from biodyn_ctrl.validation import WHOLE_BODY_BAND_HZ
 
 __all__ = [
     "WHOLE_BODY_BAND_HZ",
     "RESOLVED_RTOL",
     "PEAK_RTOL",
     "mode_band_rad_s",
-    "frequency_grid_hz",
     "refine_at_poles",
     "scaled_realisation",
     "scaled_response",
     "ss_response",
-    "frequency_response",
     "relative_error",
     "resolved",
 ]
@@ -132,75 +129,7 @@ def refine_at_poles(
     return merged[(merged >= grid[0]) & (merged <= grid[-1])]
 
 
-def frequency_grid_hz(
-    sys: control.StateSpace | None = None, freqs_hz=None, num: int = 500, *, band_hz: tuple[float, float] | None = None
-) -> np.ndarray:
-    """Frequencies in Hz: given, spread over ``(fmin, fmax)``, or the system's default band.
-
-    A grid made here (``freqs_hz`` None or a tuple) for a given ``sys`` is refined around
-    its lightly damped modes (:func:`refine_at_poles`); an array of frequencies is used as is.
-
-    Parameters
-    ----------
-    sys : control.StateSpace, optional
-        Needed when ``freqs_hz`` and ``band_hz`` are None: the grid then runs from half the
-        lowest to twice the highest mode frequency, widened to whole decades.
-    freqs_hz : None, tuple (fmin, fmax) or list/array
-        A tuple ``(fmin, fmax)`` in Hz gives ``num`` log-spaced points; a list or
-        array of frequencies in Hz is used as is.
-    num : int
-        Number of points when the grid is made here.
-    band_hz : tuple (fmin, fmax), optional
-        The range in Hz used when ``freqs_hz`` is None, e.g. a body model's
-        ``frequency_band_hz`` (:data:`WHOLE_BODY_BAND_HZ`).
-
-    Returns
-    -------
-    numpy.ndarray
-        Positive, strictly increasing frequencies in Hz.
-
-    Raises
-    ------
-    BiodynError
-        For non-positive, non-finite or non-increasing frequencies, or a ``num`` that is
-        not a whole number from 2 to :data:`~biodyn_ctrl.validation.MAX_FREQUENCIES`.
-
-    Examples
-    --------
-    >>> f = frequency_grid_hz(freqs_hz=(0.5, 40.0), num=5)
-    >>> float(f[0]), float(f[-1]), len(f)
-    (0.5, 40.0, 5)
-    >>> f = frequency_grid_hz(band_hz=WHOLE_BODY_BAND_HZ)
-    >>> float(f[0]), float(f[-1]), len(f)
-    (0.5, 80.0, 500)
-    """
-    if isinstance(num, (bool, np.bool_)) or not isinstance(num, (int, np.integer)) or num < 2:
-        raise BiodynError("num", num, f"must be a whole number of frequencies, 2 to {MAX_FREQUENCIES}")
-    frequency_count("num", num, num, fix="ask for fewer points")
-    if freqs_hz is None and band_hz is not None:
-        freqs_hz = tuple(band_hz)
-    if freqs_hz is None:
-        if sys is None:
-            raise BiodynError("freqs_hz", None, "give frequencies in Hz or a system to take them from")
-        lo, hi = mode_band_rad_s(np.asarray(sys.A))
-        f_lo = 10.0 ** math.floor(math.log10(lo / (4 * math.pi)))
-        f_hi = 10.0 ** math.ceil(math.log10(hi / math.pi))
-        return refine_at_poles(sys.A, np.logspace(math.log10(f_lo), math.log10(f_hi), num))
-    values = frequencies_hz("freqs_hz", freqs_hz, allow_zero=False, increasing=not isinstance(freqs_hz, tuple))
-    if isinstance(freqs_hz, tuple):
-        if values.size != 2:
-            raise BiodynError(
-                "freqs_hz", freqs_hz, "a tuple must be (fmin, fmax) in Hz; give points as a list or array"
-            )
-        if values[1] <= values[0]:
-            raise BiodynError("freqs_hz", freqs_hz, "(fmin, fmax) needs fmin < fmax, in Hz")
-        grid = np.logspace(math.log10(values[0]), math.log10(values[1]), num)
-        grid[0], grid[-1] = values
-        return grid if sys is None else refine_at_poles(sys.A, grid)
-    return values
-
-
-def scaled_realisation(sys: control.StateSpace) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, float]:
+def scaled_realisation(system: control.StateSpace) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, float]:
     """The system with time scaled by ω0 and states balanced.
 
     ``H(s) = Cs (s/ω0 I − As)⁻¹ Bs + D``. ω0 is the geometric mean of the lowest and
@@ -211,7 +140,7 @@ def scaled_realisation(sys: control.StateSpace) -> tuple[np.ndarray, np.ndarray,
 
     Parameters
     ----------
-    sys : control.StateSpace
+    system : control.StateSpace
         Continuous-time system, ``s`` in rad/s.
 
     Returns
@@ -226,7 +155,7 @@ def scaled_realisation(sys: control.StateSpace) -> tuple[np.ndarray, np.ndarray,
     >>> round(omega0, 9), bool(np.allclose(np.abs(np.linalg.eigvals(As)), 1.0))
     (20.0, True)
     """
-    A, B, C, D = (np.asarray(m, dtype=float) for m in (sys.A, sys.B, sys.C, sys.D))
+    A, B, C, D = (np.asarray(m, dtype=float) for m in (system.A, system.B, system.C, system.D))
     lo, hi = mode_band_rad_s(A)
     omega0 = math.sqrt(lo * hi)
     As, Bs = A / omega0, B / omega0
@@ -237,7 +166,7 @@ def scaled_realisation(sys: control.StateSpace) -> tuple[np.ndarray, np.ndarray,
     return As, Bs, C, D, omega0
 
 
-def ss_response(sys: control.StateSpace, omega, *, error_bound: bool = False):
+def ss_response(system: control.StateSpace, omega, *, error_bound: bool = False):
     """Frequency response ``C (jωI − A)⁻¹ B + D`` of a continuous-time system, batched.
 
     It is evaluated on the time-scaled, balanced realisation (:func:`scaled_realisation`):
@@ -247,7 +176,7 @@ def ss_response(sys: control.StateSpace, omega, *, error_bound: bool = False):
 
     Parameters
     ----------
-    sys : control.StateSpace
+    system : control.StateSpace
         The system (``s`` in rad/s).
     omega : array_like
         Angular frequencies in rad/s, shape ``(k,)``.
@@ -272,7 +201,7 @@ def ss_response(sys: control.StateSpace, omega, *, error_bound: bool = False):
     >>> bool(0 < bound[0, 0, 0] < 1e-15)
     True
     """
-    As, Bs, Cs, D, omega0 = scaled_realisation(sys)
+    As, Bs, Cs, D, omega0 = scaled_realisation(system)
     omega = np.asarray(omega, dtype=float).ravel()
     if not error_bound:
         return np.moveaxis(scaled_response((As, Bs, Cs, D), omega / omega0), 0, -1)
@@ -353,46 +282,6 @@ def resolved(values, bound=None, *, axis: int = -1) -> np.ndarray:
         return (magnitude > 0) & (np.asarray(bound) <= RESOLVED_RTOL * magnitude)
     peak = np.max(magnitude, axis=axis, keepdims=True, initial=0.0)
     return (magnitude > 0) & (magnitude >= PEAK_RTOL * peak)
-
-
-def frequency_response(sys: control.StateSpace, freqs_hz) -> control.FrequencyResponseData:
-    """The response at frequencies in Hz as a named :class:`control.FrequencyResponseData`.
-
-    The values come from :func:`ss_response` (scaled, balanced, batched); the
-    returned object holds ``omega`` in rad/s, as python-control does.
-
-    Parameters
-    ----------
-    sys : control.StateSpace
-        Named continuous-time system.
-    freqs_hz : array_like
-        Frequencies in Hz.
-
-    Returns
-    -------
-    control.FrequencyResponseData
-
-    Raises
-    ------
-    BiodynError
-        For frequencies that are not positive, finite and increasing.
-
-    Examples
-    --------
-    >>> sys = control.ss([[-2.0]], [[1.0]], [[1.0]], [[0.0]], inputs=["F_m"], outputs=["x_m"])
-    >>> resp = frequency_response(sys, [1 / np.pi])
-    >>> resp.output_labels, bool(np.isclose(resp.magnitude[0], 0.5 ** 1.5))
-    (['x_m'], True)
-    """
-    f = frequencies_hz("freqs_hz", freqs_hz, allow_zero=False, increasing=True)
-    omega = 2 * np.pi * f
-    return control.frd(
-        ss_response(sys, omega),
-        omega,
-        inputs=list(sys.input_labels),
-        outputs=list(sys.output_labels),
-        name=sys.name,
-    )
 
 
 def relative_error(approx: np.ndarray, reference: np.ndarray) -> float:

@@ -19,9 +19,9 @@ from biodyn_ctrl.dynamics.files.tf_files import (
     export_csv,
     export_json,
     export_mat,
-    read_csv,
     read_json,
     read_mat,
+    read_response_csv,
 )
 from biodyn_ctrl.dynamics.frequency_domain.channels import CoefficientPrecisionWarning
 from biodyn_ctrl.dynamics.frequency_domain.solve import relative_error, ss_response
@@ -35,7 +35,7 @@ THESIS_OUTPUTS = ["a_head", "x_lower_torso", "v_right_foot"]
 def thesis_sys() -> control.StateSpace:
     from biodyn_ctrl.body.standing import thesis_model
 
-    return thesis_model().to_statespace()
+    return thesis_model().to_statespace("force")
 
 
 @pytest.fixture
@@ -92,7 +92,7 @@ def test_thesis_round_trip_reproduces_the_response(thesis_sys, tmp_path, writer,
 def test_thesis_csv_round_trip(thesis_sys, tmp_path):
     f = np.logspace(-0.3, 1.6, 120)
     path = export_csv(thesis_sys, tmp_path / "frf.csv", THESIS_INPUTS, THESIS_OUTPUTS, freqs_hz=f)
-    frd = read_csv(path)
+    frd = read_response_csv(path)
     assert frd.input_labels == THESIS_INPUTS and frd.output_labels == THESIS_OUTPUTS
     np.testing.assert_allclose(frd.frequency, 2 * np.pi * f, rtol=1e-15)
     expected = ss_response(_sub(thesis_sys, THESIS_INPUTS, THESIS_OUTPUTS), 2 * np.pi * f)
@@ -204,7 +204,7 @@ def test_readers_reject_other_files(tmp_path):
     bad_csv = tmp_path / "x.csv"
     bad_csv.write_text("f,amp\n1,2\n")
     with pytest.raises(InputFileError, match=r"x\.csv: column 1 = 'f': must be 'frequency \(Hz\)'"):
-        read_csv(bad_csv)
+        read_response_csv(bad_csv)
 
 
 @pytest.mark.slow
@@ -274,7 +274,7 @@ def test_read_back_roots_build_a_zpk(tmp_path, writer, reader, suffix):
 def test_exporting_every_channel_warns_once(tmp_path):
     from biodyn_ctrl.body.standing import thesis_model
 
-    body = thesis_model().to_statespace(outputs=["x_head", "a_head", "x_right_foot"])
+    body = thesis_model().to_statespace("force", outputs=["x_head", "a_head", "x_right_foot"])
     with warnings.catch_warnings(record=True) as record:
         warnings.simplefilter("always")
         export(body, tmp_path / "all.mat", inputs=["F_feet", "F_hands", "F_head", "F_right_foot"], rtol=1e-14)

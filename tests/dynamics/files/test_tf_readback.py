@@ -18,7 +18,7 @@ import scipy.io
 from biodyn_ctrl import InputFileError, LumpedModel
 from biodyn_ctrl.dynamics.files.matfile_structure import MAX_DEPTH, check_structure
 from biodyn_ctrl.dynamics.files.tf_files import export_csv, export_json, export_mat
-from biodyn_ctrl.dynamics.files.tf_readback import read_csv, read_json, read_mat
+from biodyn_ctrl.dynamics.files.tf_readback import read_json, read_mat, read_response_csv
 
 DATA = Path(__file__).parents[2] / "data"
 
@@ -26,7 +26,7 @@ DATA = Path(__file__).parents[2] / "data"
 @pytest.fixture(scope="module")
 def osc() -> control.StateSpace:
     model = LumpedModel({"m": 1.0}, [("m", "ground", 100.0)], [("m", "ground", 1.0)], name="osc")
-    return model.to_statespace(outputs=["x_m", "a_m"])
+    return model.to_statespace("force", outputs=["x_m", "a_m"])
 
 
 @pytest.fixture
@@ -48,9 +48,9 @@ def exports(osc, tmp_path):
         ("tf_truncated.mat", read_mat, "MAT-file", "runs past the end of its parent"),
         ("tf_nan.json", read_json, "A", "every value must be finite"),
         ("tf_duplicate_outputs.json", read_json, "outputs", "is given twice"),
-        ("tf_negative_frequency.csv", read_csv, "row 2, frequency (Hz)", "frequencies must be positive"),
-        ("tf_unsorted_frequencies.csv", read_csv, "row 3, frequency (Hz)", "strictly increasing"),
-        ("tf_edited_amplitude.csv", read_csv, "|x_m/F_m| (m/N)", "the amplitude is not |Re + j Im|"),
+        ("tf_negative_frequency.csv", read_response_csv, "row 2, frequency (Hz)", "frequencies must be positive"),
+        ("tf_unsorted_frequencies.csv", read_response_csv, "row 3, frequency (Hz)", "strictly increasing"),
+        ("tf_edited_amplitude.csv", read_response_csv, "|x_m/F_m| (m/N)", "the amplitude is not |Re + j Im|"),
     ],
 )
 def test_damaged_exports_are_refused_naming_the_file(fixture, reader, field, fragment):
@@ -66,7 +66,7 @@ def test_intact_exports_read_back_exactly(osc, exports):
         for key in "ABCD":
             np.testing.assert_array_equal(getattr(back, key), getattr(osc, key))
         assert back.input_labels == osc.input_labels and back.output_labels == osc.output_labels
-    frd = read_csv(exports["csv"])
+    frd = read_response_csv(exports["csv"])
     np.testing.assert_allclose(frd.frequency, 2 * np.pi * np.array([0.5, 1.0, 2.0, 4.0]), rtol=1e-15)
 
 
@@ -238,11 +238,11 @@ def test_each_kind_of_bad_csv(exports, edit, field, fragment):
     path = exports["csv"].with_name("changed.csv")
     path.write_text("\n".join(edit(lines)) + "\n")
     with pytest.raises(InputFileError) as info:
-        read_csv(path)
+        read_response_csv(path)
     assert str(info.value).startswith(str(path)) and info.value.field == field and fragment in info.value.reason
 
 
 def test_an_empty_csv_file(tmp_path):
     (tmp_path / "empty.csv").write_text("")
     with pytest.raises(InputFileError, match=r"empty\.csv: header = None: the file is empty"):
-        read_csv(tmp_path / "empty.csv")
+        read_response_csv(tmp_path / "empty.csv")

@@ -12,7 +12,6 @@ import biodyn_ctrl as bd
 from biodyn_ctrl import BiodynError, LumpedModel
 from biodyn_ctrl.dynamics.frequency_domain.channels import (
     CoefficientPrecisionWarning,
-    as_statespace,
     channel_tf,
     channel_tfs,
     channel_unit,
@@ -62,7 +61,7 @@ def test_poles_are_state_space_eigenvalues_and_zeros_are_the_constrained_modes()
         [("a", "b", 2e4), ("b", "c", 3e4), ("c", "ground", 5e4)],
         [("a", "b", 40.0), ("b", "c", 60.0), ("c", "ground", 90.0)],
     )
-    sys = model.to_statespace()
+    sys = model.to_statespace("force")
     tf = channel_tf(sys, "F_b", "x_b")  # driving point: every mode is seen
     np.testing.assert_allclose(np.sort_complex(tf.poles), np.sort_complex(np.linalg.eigvals(sys.A)), rtol=1e-9)
     # The zeros of a driving-point receptance are the modes with that mass held fixed.
@@ -75,7 +74,7 @@ def test_poles_are_state_space_eigenvalues_and_zeros_are_the_constrained_modes()
 
 def test_coefficients_match_the_matrix_inverse_response():
     model = chain(4, 3.0)
-    sys = model.to_statespace()
+    sys = model.to_statespace("force")
     omega = np.logspace(0, 3, 50)
     tf = channel_tf(sys, "F_m3", "x_m1")
     f = model.force_vector("F_m3")
@@ -91,12 +90,12 @@ def test_no_warning_on_small_well_conditioned_systems(make_oscillator):
         warnings.simplefilter("error", CoefficientPrecisionWarning)
         for output in ("x_m", "v_m", "a_m"):
             assert channel_tf(make_oscillator(M, K, C), "F_m", output).coefficient_error < 1e-10
-        assert channel_tf(chain(3, 10.0).to_statespace(), "F_m2", "a_m0").coefficient_error < 1e-9
+        assert channel_tf(chain(3, 10.0).to_statespace("force"), "F_m2", "a_m0").coefficient_error < 1e-9
 
 
 def test_warning_on_ill_conditioned_chain_and_it_is_justified(chain_end_to_end):
     model = chain(8, 10.0)  # modes spread over three decades, 16 states
-    sys = model.to_statespace()
+    sys = model.to_statespace("force")
     with pytest.warns(CoefficientPrecisionWarning, match=r"a_m0/F_m7: .* use the state-space matrices") as record:
         tf = channel_tf(sys, "F_m7", "a_m0")
     assert len(record) == 1
@@ -114,7 +113,7 @@ def test_warning_on_ill_conditioned_chain_and_it_is_justified(chain_end_to_end):
 def test_warn_false_keeps_the_measurement_silently():
     with warnings.catch_warnings():
         warnings.simplefilter("error", CoefficientPrecisionWarning)
-        tf = channel_tf(chain(8, 10.0).to_statespace(), "F_m7", "a_m0", warn=False)
+        tf = channel_tf(chain(8, 10.0).to_statespace("force"), "F_m7", "a_m0", warn=False)
     assert tf.coefficient_error > 1e-6
 
 
@@ -122,7 +121,7 @@ def test_thesis_model_feet_to_head_measured_honestly():
     from biodyn_ctrl.body.standing import thesis_model
 
     model = thesis_model()
-    sys = model.to_statespace()
+    sys = model.to_statespace("force")
     with warnings.catch_warnings(record=True) as record:
         warnings.simplefilter("always")
         tf = channel_tf(sys, "F_feet", "a_head")
@@ -158,12 +157,16 @@ def test_signal_selection_errors(make_oscillator):
         channel_tf(sys, "F_m", "a_x")
 
 
-def test_as_statespace_and_discrete_time():
-    model = LumpedModel({"m": 1.0}, [("m", "ground", 100.0)])
-    assert as_statespace(model).input_labels == ["F_m"]
-    assert as_statespace(model, ["a_base"]).input_labels == ["a_base"]
-    with pytest.raises(BiodynError, match="system"):
-        as_statespace([[1.0]])
+def test_a_model_channel_takes_its_excitation_from_the_input_and_discrete_time_is_refused():
+    model = LumpedModel({"m": 1.0}, [("m", "ground", 100.0)], [("m", "ground", 2.0)])
+    force = channel_tf(model, "F_m", "x_m")  # a force input: force excitation, x/F = 1/(s^2 + 2s + 100)
+    np.testing.assert_allclose(force.den, [1.0, 2.0, 100.0], rtol=1e-12)
+    base = channel_tf(model, "a_base", "a_m")  # the platform: transmissibility (2s + 100)/(s^2 + 2s + 100)
+    np.testing.assert_allclose(base.num, [2.0, 100.0], rtol=1e-10)
+    with pytest.raises(BiodynError, match="model_or_system = 'list'"):
+        channel_tf([[1.0]], "F_m", "x_m")
+    with pytest.raises(BiodynError, match="excitation='base' drives the body"):
+        channel_tf(model, "F_m", "x_m", excitation="base")
     discrete = control.ss([[0.5]], [[1.0]], [[1.0]], [[0.0]], dt=0.01, inputs=["F_m"], outputs=["x_m"])
     with pytest.raises(BiodynError, match="continuous-time"):
         channel_tf(discrete, "F_m", "x_m")
@@ -242,9 +245,11 @@ def test_rtol_must_be_a_positive_number(make_oscillator, rtol, fragment):
     assert info.value.field == "rtol" and fragment in info.value.reason
 
 
-def test_channel_tf_names_a_model_given_instead_of_a_system():
-    with pytest.raises(BiodynError, match="must be a control.StateSpace"):
-        channel_tf(LumpedModel({"m": 1.0}, [("m", "ground", 1.0)]), "F_m", "x_m")
+def test_channel_tf_of_an_undamped_model_is_exact():
+    tf = channel_tf(LumpedModel({"m": 1.0}, [("m", "ground", 1.0)]), "F_m", "x_m")  # x/F = 1/(s^2 + 1)
+    np.testing.assert_allclose(tf.den, [1.0, 0.0, 1.0], atol=1e-12)
+    np.testing.assert_allclose(tf.num, [1.0], rtol=1e-12)
+    assert tf.coefficient_error < 1e-9
 
 
 def test_conjugate_pairs_are_exact():
@@ -297,7 +302,7 @@ def test_precision_is_judged_in_the_mode_band_not_on_round_off(platform_transmis
 
 
 def test_many_channels_give_one_summary_warning():
-    sys = bd.thesis_model().to_statespace(outputs=["x_head", "a_head", "a_lower_torso"])
+    sys = bd.thesis_model().to_statespace("force", outputs=["x_head", "a_head", "a_lower_torso"])
     with warnings.catch_warnings(record=True) as record:
         warnings.simplefilter("always")
         tfs = channel_tfs(sys, ["F_feet", "F_hands", "F_head"], rtol=1e-12)

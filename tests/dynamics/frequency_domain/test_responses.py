@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 
 from biodyn_ctrl import BiodynError, LumpedModel
+from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
 from biodyn_ctrl.dynamics.frequency_domain.responses import (
     force_response,
-    frequency_grid,
     frequency_response,
     matrix_inverse_response,
     statespace_response,
@@ -27,7 +27,7 @@ def test_oscillator_closed_form_both_routes(osc):
     freqs = np.linspace(0, 10, 41)
     w = TWO_PI * freqs
     expected = 1 / (K - w**2 * M + 1j * w * C)
-    for frf in (matrix_inverse_response(osc, freqs), frequency_response(osc, freqs)):
+    for frf in (matrix_inverse_response(osc, freqs), frequency_response(osc, freqs, inputs="F_m")):
         np.testing.assert_allclose(frf.complex("x_m"), expected, rtol=1e-12)
         np.testing.assert_allclose(frf.amplitude("x_m"), np.abs(expected), rtol=1e-12)
         np.testing.assert_allclose(frf.phase_deg("x_m"), np.degrees(np.angle(expected)), atol=1e-9)
@@ -111,7 +111,7 @@ def test_amplitude_scaling_and_units(arms_tree):
     assert scaled.unit("x_left") == "m" and scaled.unit("a_left") == "m/s^2"
     per_newton = frequency_response(arms_tree, [1.0], inputs=["F_arms"], outputs=["x_left", "a_left"])
     assert per_newton.unit("x_left") == "m/N" and per_newton.unit("a_left") == "(m/s^2)/N"
-    base = frequency_response(arms_tree, [1.0], "base", outputs=["a_left", "z_left", "F_base"])
+    base = frequency_response(arms_tree, [1.0], excitation="base", outputs=["a_left", "z_left", "F_base"])
     assert [base.unit(o) for o in base.outputs] == ["1", "m/(m/s^2)", "kg"]
     two = frequency_response(arms_tree, [1.0], inputs=["F_left", "F_right"], amplitude=[10.0, 20.0])
     np.testing.assert_allclose(two.amplitudes, [10.0, 20.0])
@@ -120,7 +120,7 @@ def test_amplitude_scaling_and_units(arms_tree):
 def test_base_excitation_oscillator(osc):
     freqs = np.array([0.0, 2.0, 5.0])
     w = TWO_PI * freqs
-    frf = frequency_response(osc, freqs, "base", outputs=["a_m", "F_base"], amplitude=0.5)
+    frf = frequency_response(osc, freqs, outputs=["a_m", "F_base"], amplitude=0.5)  # no inputs: the platform
     transmissibility = (K + 1j * w * C) / (K - w**2 * M + 1j * w * C)
     np.testing.assert_allclose(frf.complex("a_m"), 0.5 * transmissibility, rtol=1e-12)
     np.testing.assert_allclose(frf.complex("F_base"), 0.5 * M * transmissibility, rtol=1e-12)
@@ -140,8 +140,10 @@ def test_base_excitation_oscillator(osc):
         (lambda m: force_response(m, "F_arms", [1.0], amplitude=0.0), "amplitude = 0.0"),
         (lambda m: force_response(m, "F_arms", [1.0], amplitude=[1.0, 2.0]), "one per input"),
         (lambda m: force_response(m, "F_arms", [1.0], quantities=["j"]), "quantities = 'j'"),
-        (lambda m: frequency_response(m, [1.0], "base", method="matrix-inverse"), "force' only"),
-        (lambda m: frequency_response(m, [1.0], method="fft"), "method = 'fft'"),
+        (lambda m: frequency_response(m, [1.0], excitation="base", algorithm="matrix-inverse"), "force' only"),
+        (lambda m: frequency_response(m, [1.0], algorithm="matrix-inverse"), "name force inputs"),
+        (lambda m: frequency_response(m, [1.0], algorithm="fft"), "algorithm = 'fft'"),
+        (lambda m: frequency_response(to_statespace(m), [1.0], algorithm="matrix-inverse"), "takes a LumpedModel"),
     ],
 )
 def test_argument_errors(arms_tree, call, message):
@@ -154,32 +156,11 @@ def test_rigid_body_pole_at_zero_hz_refused():
     with pytest.raises(BiodynError, match="freqs_hz = 0.0: lies on an undamped pole"):
         matrix_inverse_response(free, [0.0, 1.0])
     with pytest.raises(BiodynError, match="undamped pole"):
-        frequency_response(free, [0.0, 1.0])
+        frequency_response(free, [0.0, 1.0], inputs=["F_a"])
     # Away from 0 Hz a free body responds like (K − ω²M + jωC)⁻¹.
     w = TWO_PI * 1.0
     expected = np.linalg.inv(free.K - w**2 * free.M + 1j * w * free.C)
     np.testing.assert_allclose(matrix_inverse_response(free, [1.0], ["F_a", "F_b"]).response[0], expected, rtol=1e-12)
-
-
-def test_frequency_grid():
-    np.testing.assert_allclose(frequency_grid(0, 40, 2), np.arange(0, 41, 2.0))
-    assert len(frequency_grid(0, 40, 0.02)) == 2001
-    assert frequency_grid(5, 5, 1).tolist() == [5.0]
-
-
-@pytest.mark.parametrize(
-    ("args", "message"),
-    [
-        ((0, 40, 3), "not a whole number of steps"),
-        ((10, 5, 1), "fmax = 5: must not be below"),
-        ((0, 40, 0), "step = 0: must be positive"),
-        ((-1, 40, 1), "fmin = -1"),
-        ((0, "x", 1), "fmax = 'x': must be a number in Hz"),
-    ],
-)
-def test_frequency_grid_errors(args, message):
-    with pytest.raises(BiodynError, match=message):
-        frequency_grid(*args)
 
 
 # ---------------------------------------------------------------- the thesis's 15-mass model
@@ -193,8 +174,8 @@ def thesis():
 @pytest.mark.parametrize("group", ["F_feet", "F_hands"])
 def test_thesis_matrix_inverse_agrees_with_state_space(thesis, group):
     freqs = frequency_grid(0, 40, 0.1)
-    mi = force_response(thesis, group, freqs, amplitude=100.0, method="matrix-inverse")
-    ss = force_response(thesis, group, freqs, amplitude=100.0, method="state-space")
+    mi = force_response(thesis, group, freqs, amplitude=100.0, algorithm="matrix-inverse")
+    ss = force_response(thesis, group, freqs, amplitude=100.0, algorithm="auto")
     scale = np.abs(ss.response).max(axis=0, keepdims=True)
     assert np.all(np.abs(mi.response - ss.response) <= 1e-9 * scale)
     x = slice(0, 15)  # displacements are never round-off zeros here
@@ -220,7 +201,7 @@ def test_thesis_reciprocity(thesis):
 
 def test_thesis_base_excitation_zero_hz(thesis):
     outputs = [f"a_{d}" for d in thesis.dofs] + ["F_base"]
-    frf = frequency_response(thesis, [0.0, 1e-3], "base", outputs=outputs)
+    frf = frequency_response(thesis, [0.0, 1e-3], outputs=outputs)  # no inputs: the platform
     np.testing.assert_allclose(frf.response[:, :15, 0], 1.0, rtol=1e-6)  # transmissibility 1
     np.testing.assert_allclose(frf.complex("F_base"), thesis.total_mass, rtol=1e-6)  # apparent mass
     assert frf.complex("F_base")[0] == pytest.approx(thesis.total_mass, rel=1e-9)
@@ -229,7 +210,7 @@ def test_thesis_base_excitation_zero_hz(thesis):
 def test_modal_algorithm_agrees_with_batched_solve(arms_tree, thesis):
     freqs = frequency_grid(0, 40, 0.05)
     for model in (arms_tree, thesis):
-        sys = to_statespace(model)
+        sys = to_statespace(model, "force")
         solve = statespace_response(sys, freqs, algorithm="solve").response
         fast = statespace_response(sys, freqs, algorithm="modal")
         assert fast.method == "state-space (modal)"
@@ -240,10 +221,10 @@ def test_modal_algorithm_agrees_with_batched_solve(arms_tree, thesis):
 def test_modal_algorithm_refuses_defective_state_matrix():
     free = LumpedModel({"a": 1.0, "b": 1.0}, [("a", "b", 100.0)])  # double pole at 0
     with pytest.raises(BiodynError, match="defective"):
-        statespace_response(to_statespace(free), [1.0], algorithm="modal")
-    assert statespace_response(to_statespace(free), [1.0]).method == "state-space"  # auto falls back
+        statespace_response(to_statespace(free, "force"), [1.0], algorithm="modal")
+    assert statespace_response(to_statespace(free, "force"), [1.0]).method == "state-space"  # auto falls back
     with pytest.raises(BiodynError, match="algorithm = 'lu'"):
-        statespace_response(to_statespace(free), [1.0], algorithm="lu")
+        statespace_response(to_statespace(free, "force"), [1.0], algorithm="lu")
 
 
 # ----------------------------------------------------------------------------- bad input (issue 9, section 3)
@@ -262,7 +243,7 @@ from biodyn_ctrl.validation import MAX_FREQUENCIES  # noqa: E402
         (lambda m: matrix_inverse_response(m, np.ones(MAX_FREQUENCIES + 1)), "freqs_hz", "computed at once"),
         # w^2 = (2 pi f)^2 overflows: refused, not NaN
         (lambda m: matrix_inverse_response(m, [1e160]), "freqs_hz", "w^2 = (2 pi f)^2 overflows"),
-        (lambda m: frequency_response(m, [1e200], outputs=["x_left"]), "freqs_hz", "overflows"),
+        (lambda m: frequency_response(m, [1e200], inputs="F_left", outputs=["x_left"]), "freqs_hz", "overflows"),
         (lambda m: matrix_inverse_response(m, ["a"]), "freqs_hz", "not text"),
         (lambda m: matrix_inverse_response(m, True), "freqs_hz", "not booleans"),
         (lambda m: force_response(m, "F_arms", [1.0], amplitude=True), "amplitude", "not booleans"),
@@ -272,6 +253,7 @@ from biodyn_ctrl.validation import MAX_FREQUENCIES  # noqa: E402
         (lambda m: matrix_inverse_response(m, [1.0], 5), "inputs", "must be a signal name or a list of them"),
         (lambda m: to_statespace(m, outputs=[5]), "outputs", "unknown signal"),
         (lambda m: to_statespace("model.yaml"), "model", "must be a biodyn_ctrl.LumpedModel"),
+        (lambda m: frequency_response("model.yaml", [1.0]), "model_or_system", "must be a LumpedModel"),
     ],
 )
 def test_bad_frequencies_amplitudes_and_names(arms_tree, call, field, fragment):
@@ -283,9 +265,9 @@ def test_bad_frequencies_amplitudes_and_names(arms_tree, call, field, fragment):
 def test_a_response_that_overflows_is_refused_not_handed_on():
     # frequencies in range, but 1e308 N on a soft spring (1 mm/N): never inf or NaN handed on
     soft = LumpedModel({"m": 1.0}, [("m", "ground", 1e-3)], [("m", "ground", 1.0)])
-    for method in ("state-space", "matrix-inverse"):
+    for algorithm in ("auto", "matrix-inverse"):
         with pytest.raises(BiodynError) as info:
-            force_response(soft, "F_m", [0.0, 1.0], amplitude=1e308, method=method)
+            force_response(soft, "F_m", [0.0, 1.0], amplitude=1e308, algorithm=algorithm)
         assert info.value.field == "freqs_hz" and info.value.value == 0.0
         assert "overflows at this frequency" in info.value.reason
 
@@ -293,19 +275,19 @@ def test_a_response_that_overflows_is_refused_not_handed_on():
 def test_the_largest_grid_is_accepted(arms_tree):
     grid = frequency_grid(0.0, (MAX_FREQUENCIES - 1) * 0.01, 0.01)
     assert grid.size == MAX_FREQUENCIES
-    assert frequency_response(arms_tree, grid[1:][:50], outputs=["x_left"]).freqs_hz.size == 50
+    assert frequency_response(arms_tree, grid[1:][:50], inputs="F_left", outputs=["x_left"]).freqs_hz.size == 50
 
 
 def test_zero_hz_on_a_rigid_body_mode_is_refused_but_not_on_a_slow_damped_pole():
     free = LumpedModel({"a": 1.0, "b": 1.0}, [("a", "b", 100.0)], [("a", "b", 1.0)])
     with pytest.raises(BiodynError, match="undamped pole"):
-        statespace_response(to_statespace(free), [0.0, 1.0])
-    assert np.all(np.isfinite(statespace_response(to_statespace(free), [1.0]).response))
+        statespace_response(to_statespace(free, "force"), [0.0, 1.0])
+    assert np.all(np.isfinite(statespace_response(to_statespace(free, "force"), [1.0]).response))
     # poles at -1e-8 rad/s and -2e4 rad/s: 0 Hz is twelve decades from the slow one in its own terms
     slow = LumpedModel(
         {"a": 1.0, "b": 1.0}, [("a", "ground", 1e4), ("a", "b", 1e-4)], [("a", "ground", 10.0), ("a", "b", 1e4)]
     )
-    frf = frequency_response(slow, [0.0], "base", outputs=["a_b"])
+    frf = frequency_response(slow, [0.0], excitation="base", outputs=["a_b"])
     assert frf.complex("a_b")[0] == pytest.approx(1.0, abs=1e-14)
 
 
@@ -314,24 +296,5 @@ def test_frequency_on_an_undamped_mode_is_refused_relative_to_that_mode():
         osc = LumpedModel({"m": 1.0}, [("m", "ground", k)])
         f_n = np.sqrt(k) / (2 * np.pi)
         with pytest.raises(BiodynError, match="undamped pole"):
-            statespace_response(to_statespace(osc), [f_n])
-        assert np.isfinite(statespace_response(to_statespace(osc), [f_n * (1 + 1e-6)]).response).all()
-
-
-def test_frequency_grid_resolves_the_peaks_of_given_models():
-    """The public way to a fine grid for curves (the notebooks' grids): uniform steps plus points at light modes."""
-    from biodyn_ctrl import standing_model, transmissibility
-
-    body = standing_model()
-    uniform = frequency_grid(0.5, 40.0, 0.02)
-    fine = frequency_grid(0.5, 40.0, 0.02, resolve=body)
-    assert np.isin(uniform, fine).all() and np.all(np.diff(fine) > 0) and (fine[0], fine[-1]) == (0.5, 40.0)
-    stiffer = standing_model(elastic_modulus=2e6)
-    both = frequency_grid(0.5, 40.0, 0.02, resolve=[body, stiffer.to_statespace()])
-    assert np.isin(fine, both).all() and len(both) > len(fine)
-    peak = transmissibility(body, fine).amplitude("a_head").max()
-    brute = transmissibility(body, np.linspace(2.0, 2.2, 20_000)).amplitude("a_head").max()  # 1e-5 Hz steps
-    assert peak == pytest.approx(brute, rel=0.01)
-    assert transmissibility(body, uniform).amplitude("a_head").max() < 0.5 * brute  # the plain grid misses it
-    with pytest.raises(BiodynError, match="resolve"):
-        frequency_grid(0.5, 40.0, 0.02, resolve="body")
+            statespace_response(to_statespace(osc, "force"), [f_n])
+        assert np.isfinite(statespace_response(to_statespace(osc, "force"), [f_n * (1 + 1e-6)]).response).all()

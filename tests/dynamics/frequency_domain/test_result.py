@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from biodyn_ctrl import BiodynError
-from biodyn_ctrl.dynamics.frequency_domain.responses import force_response, frequency_grid, frequency_response
+from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
+from biodyn_ctrl.dynamics.frequency_domain.responses import force_response, frequency_response
 from biodyn_ctrl.dynamics.frequency_domain.result import FrequencyResponse
 
 

@@ -1,4 +1,7 @@
-"""Tests of biodyn_ctrl.dynamics.frequency_domain.solve: mode band, frequency grids and the balanced state-space evaluation."""
+"""Tests of biodyn_ctrl.dynamics.frequency_domain.solve: mode band and the balanced state-space evaluation.
+
+(The grids are in test_grids.py, the front door and its python-control FRD in test_front_door.py.)
+"""
 
 from __future__ import annotations
 
@@ -6,9 +9,9 @@ import numpy as np
 import pytest
 
 from biodyn_ctrl import BiodynError
+from biodyn_ctrl.dynamics.frequency_domain.grids import frequencies_argument, frequency_grid
+from biodyn_ctrl.dynamics.frequency_domain.responses import frequency_response
 from biodyn_ctrl.dynamics.frequency_domain.solve import (
-    frequency_grid_hz,
-    frequency_response,
     mode_band_rad_s,
     relative_error,
     resolved,
@@ -35,28 +38,28 @@ def test_ss_response_is_accurate_across_a_long_chain(chain_end_to_end, random_ch
 
 def test_frequency_response_object_in_hz(make_oscillator):
     sys = make_oscillator(M, K, C)
-    resp = frequency_response(sys, [1.0, 2.0])
+    resp = frequency_response(sys, [1.0, 2.0]).to_control()
     assert resp.output_labels == ["x_m", "v_m", "a_m"] and resp.input_labels == ["F_m"]
     np.testing.assert_allclose(resp.frequency, 2 * np.pi * np.array([1.0, 2.0]))
     s = 2j * np.pi
     np.testing.assert_allclose(resp.frdata[0, 0, 0], 1 / (M * s**2 + C * s + K), rtol=1e-12)
     with pytest.raises(BiodynError, match="freqs_hz"):
-        frequency_response(sys, [2.0, 1.0])
+        frequency_response(sys, [2.0, 2.0]).to_control()  # python-control needs distinct frequencies
 
 
 def test_frequency_grid_choices_and_errors(make_oscillator):
-    grid = frequency_grid_hz(make_oscillator(M, K, C))
+    grid = frequency_grid(points=500, resolve=make_oscillator(M, K, C))
     fn = np.sqrt(K / M) / (2 * np.pi)  # 3.18 Hz
     assert grid[0] <= fn / 2 and grid[-1] >= 2 * fn and np.all(np.diff(grid) > 0)
-    assert frequency_grid_hz(freqs_hz=(1.0, 10.0), num=7).tolist()[::6] == [1.0, 10.0]
-    assert frequency_grid_hz(freqs_hz=[1.0, 2.0, 3.0]).tolist() == [1.0, 2.0, 3.0]
-    assert frequency_grid_hz(freqs_hz=[1.0, 3.0]).tolist() == [1.0, 3.0]  # a list is points, a tuple a range
-    assert frequency_grid_hz(freqs_hz=np.array([2.0])).tolist() == [2.0]
+    assert frequencies_argument((1.0, 10.0), points=7).tolist()[::6] == [1.0, 10.0]
+    assert frequencies_argument([1.0, 2.0, 3.0]).tolist() == [1.0, 2.0, 3.0]
+    assert frequencies_argument([1.0, 3.0]).tolist() == [1.0, 3.0]  # a list is points, a tuple a range
+    assert frequencies_argument(np.array([2.0])).tolist() == [2.0]
     for bad in ((10.0, 1.0), (0.0, 5.0), (1.0, 2.0, 3.0), [1.0, np.nan, 3.0], [3.0, 2.0, 1.0], [], "abc"):
         with pytest.raises(BiodynError, match="freqs_hz"):
-            frequency_grid_hz(freqs_hz=bad)
+            frequencies_argument(bad)
     with pytest.raises(BiodynError, match="freqs_hz"):
-        frequency_grid_hz()
+        frequencies_argument(None)
 
 
 def test_scaled_realisation_has_the_same_response(make_oscillator):
@@ -90,7 +93,7 @@ def test_generated_grids_resolve_light_peaks():
 
     model = standing_model()
     sys = model.to_statespace(inputs=["F_feet"], outputs=["a_head"])
-    grid = frequency_grid_hz(sys, (1.0, 40.0))
+    grid = frequency_grid(1.0, 40.0, points=500, resolve=sys)
     modes = damped_modes(model)
     fn = modes.natural_frequencies_hz[np.array(modes.kinds) == "oscillatory"][0]
 
@@ -108,10 +111,10 @@ def test_generated_grids_resolve_light_peaks():
 @pytest.mark.parametrize(
     "kwargs, field, fragment",
     [
-        ({"num": 10**8}, "num", "more than the 20000 computed at once"),
-        ({"num": True}, "num", "whole number of frequencies"),
-        ({"num": 1.5}, "num", "whole number of frequencies"),
-        ({"num": 1}, "num", "whole number of frequencies"),
+        ({"points": 10**8}, "points", "more than the 20000 computed at once"),
+        ({"points": True}, "points", "whole number of frequencies"),
+        ({"points": 1.5}, "points", "whole number of frequencies"),
+        ({"points": 1}, "points", "whole number of frequencies"),
         ({"freqs_hz": (1.0, 1e300)}, "freqs_hz", "overflows"),
         ({"freqs_hz": [2.0, 1.0]}, "freqs_hz", "strictly increasing"),
         ({"freqs_hz": (1.0, 2.0, 3.0)}, "freqs_hz", "a tuple must be (fmin, fmax)"),
@@ -119,7 +122,7 @@ def test_generated_grids_resolve_light_peaks():
 )
 def test_grid_sizes_and_ranges_are_bounded(kwargs, field, fragment):
     with pytest.raises(BiodynError) as info:
-        frequency_grid_hz(**{"freqs_hz": (1.0, 10.0), **kwargs})
+        frequencies_argument(**{"freqs_hz": (1.0, 10.0), **kwargs})
     assert info.value.field == field and fragment in info.value.reason
 
 
@@ -172,6 +175,6 @@ def test_body_band_is_the_default_grid():
     model = standing_model()
     assert model.frequency_band_hz == WHOLE_BODY_BAND_HZ == (0.5, 80.0)
     sys = model.to_statespace(inputs=["F_feet"], outputs=["a_head"])
-    grid = frequency_grid_hz(sys, band_hz=model.frequency_band_hz)
+    grid = frequencies_argument(None, model)  # the band of the model (bd.bode's and the CSV export's default)
     assert (grid[0], grid[-1]) == (0.5, 80.0) and len(grid) > 500  # refined at the light modes
-    np.testing.assert_array_equal(grid, frequency_grid_hz(sys, (0.5, 80.0)))
+    np.testing.assert_array_equal(grid, frequency_grid(0.5, 80.0, points=500, resolve=sys))
