@@ -18,14 +18,14 @@ from biodyn_ctrl.cli.option_checks import MODEL_FIELDS, SIGNAL_FIELDS, check_exc
 #: written out so that --help imports no NumPy (a test checks they are equal).
 BAND_HZ = (0.5, 80.0)
 
-__all__ = ["register", "signals", "check_band", "run"]
+__all__ = ["register", "bode_signals", "check_band", "run"]
 
 EXAMPLES = """  biodyn-ctrl bode --input F_feet --output a_head --out head.png
         head acceleration per force on the feet, preset subject, 0.5-80 Hz (the whole-body band)
   biodyn-ctrl bode --thesis --input F_hands --output a_head --output a_lower_torso --out hands.svg
-  biodyn-ctrl bode --excitation base --input a_base --output a_head --fmin 0.1 --fmax 100 --out trans.pdf
-        head/platform transmissibility
-  biodyn-ctrl bode --subject me.yaml --output x_head --db --no-phase --out head.png
+  biodyn-ctrl bode --input a_base --output a_head --fmin 0.1 --fmax 100 --out trans.pdf
+        head/platform transmissibility (without --input the platform drives the body: base excitation)
+  biodyn-ctrl bode --subject me.yaml --input F_feet --output x_head --db --no-phase --out head.png
 
 Frequencies are in Hz; the file type (PNG, SVG, PDF) follows the suffix of --out. Every
 --input/--output pair is drawn, overlaid (--inputs/--outputs are the same options). The
@@ -60,7 +60,7 @@ def register(subparsers) -> None:
     parser.set_defaults(func=run, option_fields={**SIGNAL_FIELDS, **MODEL_FIELDS, "path": "--out"})
 
 
-def signals(args) -> tuple[list[str], list[str]]:
+def bode_signals(args) -> tuple[list[str], list[str]]:
     """The inputs and outputs the options ask for, with the excitation's defaults.
 
     Parameters
@@ -75,10 +75,10 @@ def signals(args) -> tuple[list[str], list[str]]:
     Examples
     --------
     >>> from biodyn_ctrl.cli import build_parser
-    >>> signals(build_parser().parse_args(["bode", "--excitation", "base", "--out", "t.png"]))
+    >>> bode_signals(build_parser().parse_args(["bode", "--out", "t.png"]))
     (['a_base'], ['a_head'])
     """
-    return common.signals(args, ["a_head"])
+    return common.chosen_signals(args, ["a_head"])
 
 
 def run(args) -> int:
@@ -95,14 +95,15 @@ def run(args) -> int:
         0; bad input raises :class:`~biodyn_ctrl.errors.BiodynError`, which
         :func:`biodyn_ctrl.cli.main` turns into one line on stderr and status 2.
     """
+    from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
     from biodyn_ctrl.plots.frequency_plots import bode
 
     common.check_band(args)
     check_excitation(args)  # a_base with force excitation, a force with base: refused
-    inputs, outputs = signals(args)
+    inputs, outputs = bode_signals(args)
     model = common.load_model(args)  # looked up at call time, so tests can substitute a model
-    sys = model.to_statespace(excitation=args.excitation)
-    freqs = common.log_frequencies(args, sys)  # the log grid, plus points that resolve light peaks
+    # the log grid, plus points that resolve light peaks
+    freqs = frequency_grid(args.fmin, args.fmax, points=args.points, resolve=model)
     bode(
         model,
         inputs,

@@ -18,13 +18,12 @@ __all__ = [
     "make_subparser",
     "add_model_options",
     "add_signal_options",
-    "signals",
+    "chosen_signals",
     "add_frequency_options",
     "check_band",
-    "log_frequencies",
     "named_or_file_model",
     "base_model",
-    "damping_options",
+    "chosen_damping",
     "load_model",
     "json_records",
     "write_text",
@@ -35,7 +34,7 @@ __all__ = [
 DAMPING_CHOICES = ("dashpot", "modal", "rayleigh", "segment")
 
 #: What ``--input`` defaults to, as :func:`add_signal_options` says in ``--help``.
-DEFAULT_INPUT_HELP = "F_feet (force) or a_base (base)"
+DEFAULT_INPUT_HELP = "a_base, or F_feet with --excitation force"
 
 
 def make_subparser(subparsers, name: str, help_text: str, examples: str) -> argparse.ArgumentParser:
@@ -132,7 +131,7 @@ def add_signal_options(
     parser : argparse.ArgumentParser
         The sub-command's parser.
     default_input, default_output : str
-        What ``--help`` says the inputs and outputs default to (see :func:`signals`).
+        What ``--help`` says the inputs and outputs default to (see :func:`chosen_signals`).
 
     Examples
     --------
@@ -140,13 +139,14 @@ def add_signal_options(
     >>> add_signal_options(parser, default_output="a_head")
     >>> args = parser.parse_args(["--output", "a_head", "--outputs", "x_head"])
     >>> args.excitation, args.input, args.output
-    ('force', None, ['a_head', 'x_head'])
+    (None, None, ['a_head', 'x_head'])
     """
     parser.add_argument(
         "--excitation",
         choices=("force", "base"),
-        default="force",
-        help="force inputs at the masses, or base (platform) acceleration a_base; default: force",
+        default=None,
+        help="force inputs at the masses, or base (platform) acceleration a_base; default: what --input names "
+        "(F_...: force, a_base: base), base without --input",
     )
     parser.add_argument(
         "--input",
@@ -166,7 +166,9 @@ def add_signal_options(
     )
 
 
-def signals(args: argparse.Namespace, default_outputs: list[str] | None = None) -> tuple[list[str], list[str] | None]:
+def chosen_signals(
+    args: argparse.Namespace, default_outputs: list[str] | None = None
+) -> tuple[list[str], list[str] | None]:
     """The inputs and outputs the options of :func:`add_signal_options` ask for.
 
     Parameters
@@ -179,14 +181,14 @@ def signals(args: argparse.Namespace, default_outputs: list[str] | None = None) 
     Returns
     -------
     tuple
-        ``(inputs, outputs)``: ``--input`` or F_feet (force) / a_base (base), and
-        ``--output`` or ``default_outputs``.
+        ``(inputs, outputs)``: ``--input``, or without it F_feet for ``--excitation force``
+        and a_base otherwise (base, the default excitation); ``--output`` or ``default_outputs``.
 
     Examples
     --------
-    >>> signals(argparse.Namespace(excitation="base", input=None, output=None), ["a_head"])
+    >>> chosen_signals(argparse.Namespace(excitation=None, input=None, output=None), ["a_head"])
     (['a_base'], ['a_head'])
-    >>> signals(argparse.Namespace(excitation="force", input=None, output=None))
+    >>> chosen_signals(argparse.Namespace(excitation="force", input=None, output=None))
     (['F_feet'], None)
     """
     inputs = args.input or (["F_feet"] if args.excitation == "force" else ["a_base"])
@@ -286,37 +288,6 @@ def check_band(args: argparse.Namespace) -> None:
     frequency_count("--points", args.points, args.points, fix="ask for fewer points")
 
 
-def log_frequencies(args: argparse.Namespace, system=None):
-    """The ``--points`` log-spaced frequencies in Hz from ``--fmin`` to ``--fmax``, checked.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        Parsed options with ``fmin``, ``fmax`` (Hz) and ``points``.
-    system : control.StateSpace, optional
-        Add dense points at its light modes, as :func:`~biodyn_ctrl.dynamics.frequency_domain.solve.frequency_grid_hz` does.
-
-    Returns
-    -------
-    numpy.ndarray
-        Frequencies in Hz.
-
-    Raises
-    ------
-    BiodynError
-        As :func:`check_band`.
-
-    Examples
-    --------
-    >>> log_frequencies(argparse.Namespace(fmin=1.0, fmax=100.0, points=3)).tolist()
-    [1.0, 10.0, 100.0]
-    """
-    from biodyn_ctrl.dynamics.frequency_domain.solve import frequency_grid_hz
-
-    check_band(args)
-    return frequency_grid_hz(system, freqs_hz=(args.fmin, args.fmax), num=args.points)
-
-
 def named_or_file_model(text: str):
     """The model ``--model`` names: a model of the library (:func:`biodyn_ctrl.studies.library.published_model`), or a model file.
 
@@ -371,7 +342,7 @@ def base_model(args: argparse.Namespace):
     return standing_model()
 
 
-def damping_options(args: argparse.Namespace) -> dict | None:
+def chosen_damping(args: argparse.Namespace) -> dict | None:
     """``{"kind", "damping_ratio", "at_hz"}`` from ``--damping``, ``--damping-ratio``, ``--at-hz``; None without them.
 
     Raises
@@ -381,7 +352,7 @@ def damping_options(args: argparse.Namespace) -> dict | None:
 
     Examples
     --------
-    >>> damping_options(argparse.Namespace(damping="modal", damping_ratio=[0.3], at_hz=None))
+    >>> chosen_damping(argparse.Namespace(damping="modal", damping_ratio=[0.3], at_hz=None))
     {'kind': 'modal', 'damping_ratio': 0.3, 'at_hz': None}
     """
     kind = getattr(args, "damping", None)
@@ -426,7 +397,7 @@ def load_model(args: argparse.Namespace):
     'modal'
     """
     model = base_model(args)
-    damping = damping_options(args)
+    damping = chosen_damping(args)
     if damping is None:
         return model
     return model.with_damping(damping["kind"], damping_ratio=damping["damping_ratio"], at_hz=damping["at_hz"])

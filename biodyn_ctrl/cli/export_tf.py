@@ -93,6 +93,7 @@ def run(args) -> int:
     """
     from biodyn_ctrl.dynamics.files.tf_files import export
     from biodyn_ctrl.dynamics.frequency_domain.channels import CoefficientPrecisionWarning
+    from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
 
     fmt = output_format("--out", args.out, OUT_FORMATS, chosen=args.format, chosen_option=f"--format {args.format}")
     grid = given(args, {"--fmin": None, "--fmax": None, "--points": None})
@@ -108,10 +109,13 @@ def run(args) -> int:
             "CSV export holds a frequency grid)",
         )
     check_excitation(args)  # a_base with force excitation, a force with base: refused
-    inputs, outputs = common.signals(args, ["a_head"])
+    inputs, outputs = common.chosen_signals(args, ["a_head"])
     model = common.load_model(args)  # looked up at call time, so tests can substitute a model
-    system = model.to_statespace(excitation=args.excitation)
-    options = {"freqs_hz": common.log_frequencies(args, system)} if fmt == "csv" else {}
+    system = model.to_statespace(excitation=args.excitation, inputs=inputs)
+    if fmt == "csv":  # the log grid, plus points that resolve light peaks
+        options = {"freqs_hz": frequency_grid(args.fmin, args.fmax, points=args.points, resolve=system)}
+    else:
+        options = {}
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", CoefficientPrecisionWarning)
         export(system, args.out, fmt, inputs, outputs, **options)

@@ -118,7 +118,7 @@ def _build(args, names: list[str]):
     from biodyn_ctrl.body.standing import standing_model
 
     subject = Subject.from_file(args.subject) if args.subject is not None else Subject.us_male_50th()
-    damping = common.damping_options(args) or {"kind": "dashpot", "damping_ratio": None, "at_hz": None}
+    damping = common.chosen_damping(args) or {"kind": "dashpot", "damping_ratio": None, "at_hz": None}
     allowed = list(STANDING_PARAMETERS) + (["damping_ratio"] if damping["kind"] != "dashpot" else [])
     fixed = {"damping": damping["kind"], "at_hz": damping["at_hz"]}
     if "damping_ratio" not in names:

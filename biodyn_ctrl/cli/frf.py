@@ -41,6 +41,7 @@ OPTION_FIELDS = {
     "to": "--to",
     "amplitude": "--amplitude",
     "method": "--method",
+    "algorithm": "--method",
     "path": "--plot",
     "quantity": "--quantity",
 }
@@ -132,7 +133,7 @@ def register(subparsers) -> None:
         type=Path,
         help="write the full table (all four parts) to FILE: CSV, or JSON for a .json file or with --json",
     )
-    parser.set_defaults(func=run, option_fields=OPTION_FIELDS, excitation=None)  # None: not given (force)
+    parser.set_defaults(func=run, option_fields=OPTION_FIELDS, excitation=None)  # None: inferred from --input
 
 
 def compute(args):
@@ -151,11 +152,14 @@ def compute(args):
     Examples
     --------
     >>> from biodyn_ctrl.cli import build_parser
-    >>> model, frf = compute(build_parser().parse_args(["frf", "--thesis", "--fmax", "4", "--output", "x_head"]))
+    >>> args = build_parser().parse_args(["frf", "--thesis", "--fmax", "4", "--input", "F_feet", "--output", "x_head"])
+    >>> model, frf = compute(args)
     >>> frf.freqs_hz.tolist(), frf.outputs, frf.inputs
     ([0.0, 2.0, 4.0], ('x_head',), ('F_feet',))
     """
-    from biodyn_ctrl.dynamics.frequency_domain.responses import frequency_grid, frequency_response
+    from biodyn_ctrl.dynamics.excitation import infer_excitation
+    from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
+    from biodyn_ctrl.dynamics.frequency_domain.responses import frequency_response
 
     if getattr(args, "quantity", None) and args.excitation == "force":
         raise BiodynError(
@@ -163,7 +167,6 @@ def compute(args):
             "force",
             f"--quantity {args.quantity} is a response to platform motion (base excitation); leave out --excitation",
         )
-    args.excitation = args.excitation or "force"
     model = common.load_model(args)  # looked up at call time, so tests can substitute a model
     freqs = frequency_grid(args.fmin, args.fmax, grid_step(args))  # without --step, one that fits the range
     if getattr(args, "quantity", None):
@@ -171,15 +174,16 @@ def compute(args):
     if getattr(args, "to", None):
         raise BiodynError("--to", args.to[0], "applies to --quantity transmissibility only")
     check_excitation(args)  # a_base with force excitation, a force with base: refused
-    inputs, outputs = common.signals(args)  # outputs None: the library's default, every segment
+    inputs, outputs = common.chosen_signals(args)  # outputs None: the library's default, every segment
+    args.excitation = infer_excitation(args.excitation, inputs)  # given, else what --input names (base without)
     frf = frequency_response(
         model,
         freqs,
-        args.excitation,
         inputs=inputs,
         outputs=outputs,
+        excitation=args.excitation,
         amplitude=args.amplitude,
-        method=args.method,
+        algorithm="auto" if args.method == "state-space" else args.method,
     )
     return model, frf
 

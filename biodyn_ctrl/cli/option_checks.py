@@ -43,7 +43,7 @@ MODEL_FIELDS = {"damping": "--damping", "damping_ratio": "--damping-ratio", "at_
 #: Library fields set by :func:`~biodyn_ctrl.cli.common.add_signal_options`.
 SIGNAL_FIELDS = {"inputs": "--input", "outputs": "--output", "excitation": "--excitation"}
 
-#: Library fields of a frequency grid (:func:`~biodyn_ctrl.dynamics.frequency_domain.responses.frequency_grid`,
+#: Library fields of a frequency grid (:func:`~biodyn_ctrl.dynamics.frequency_domain.grids.frequency_grid`,
 #: :func:`~biodyn_ctrl.reproduction.report.build_report`).
 GRID_FIELDS = {
     "fmin": "--fmin",
@@ -260,7 +260,7 @@ def check_excitation(args: argparse.Namespace) -> None:
 
 
 def grid_step(args: argparse.Namespace, preferred_hz: float = 2.0) -> float:
-    """``--step``, or without it the step that fits ``--fmin`` to ``--fmax`` (:func:`~biodyn_ctrl.dynamics.frequency_domain.responses.fitting_step_hz`).
+    """``--step``, or without it the step that fits ``--fmin`` to ``--fmax`` (:func:`~biodyn_ctrl.dynamics.frequency_domain.grids.fitting_step_hz`).
 
     Examples
     --------
@@ -269,6 +269,6 @@ def grid_step(args: argparse.Namespace, preferred_hz: float = 2.0) -> float:
     """
     if args.step is not None:
         return args.step
-    from biodyn_ctrl.dynamics.frequency_domain.responses import fitting_step_hz
+    from biodyn_ctrl.dynamics.frequency_domain.grids import fitting_step_hz
 
     return fitting_step_hz(args.fmin, args.fmax, preferred_hz)

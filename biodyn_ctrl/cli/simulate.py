@@ -37,7 +37,8 @@ EXAMPLES = """  biodyn-ctrl simulate platform.csv --output a_head --output F_bas
   biodyn-ctrl simulate platform.csv --thesis --column a_z --output a_head --weighting Wk --duration 8h
         the same through the published model, and the head's a_w, MTVV, VDV, A(8) and verdicts
   biodyn-ctrl simulate platform.csv --output a_head --weighting Wk --duration 2h --json
-  biodyn-ctrl simulate push.csv --excitation force --input F_feet --column F --output x_head --hold foh
+  biodyn-ctrl simulate push.csv --input F_feet --column F --output x_head --hold foh
+        forces: naming a force input is force excitation (or say --excitation force)
 
 FILE is a CSV (or Parquet, HDF5, UFF; see 'biodyn-ctrl exposure --help') with a header row: a time column ('time (s)' or 't [s]') and one column per
 channel with its unit ('a_z (m/s^2)', 'a_z [g]', 'F (N)'); base excitation needs an
@@ -72,8 +73,9 @@ def register(subparsers) -> argparse.ArgumentParser:
     parser.add_argument(
         "--excitation",
         choices=("base", "force"),
-        default="base",
-        help="base: platform acceleration a_base under the feet; force: forces at --input; default: base",
+        default=None,
+        help="base: platform acceleration a_base under the feet; force: forces at --input; default: what --input "
+        "names (F_...: force), base without --input",
     )
     parser.add_argument(
         "--input",
@@ -173,6 +175,9 @@ def run(args: argparse.Namespace) -> int:
     """Simulate block by block; write the response and (with --weighting) print the metrics. Returns 0."""
     daily = _check_options(args)
     check_excitation(args)  # a_base with force excitation, a force with base: refused
+    from biodyn_ctrl.dynamics.excitation import infer_excitation
+
+    args.excitation = infer_excitation(args.excitation, args.input)  # given, else what --input names (base without)
     if args.excitation == "force" and not args.input:
         raise BiodynError("--input", None, "force excitation needs the force input(s), e.g. --input F_feet")
     if args.block_size <= 0:

@@ -10,7 +10,7 @@ import scipy.io
 
 from biodyn_ctrl import LumpedModel
 from biodyn_ctrl.cli import main
-from biodyn_ctrl.dynamics.files.tf_files import read_csv, read_json, read_mat
+from biodyn_ctrl.dynamics.files.tf_files import read_json, read_mat, read_response_csv
 from biodyn_ctrl.dynamics.frequency_domain.solve import relative_error, ss_response
 
 M, K, C = 2.0, 800.0, 4.0
@@ -48,10 +48,17 @@ def test_help_has_examples(command, example, capsys):
 
 def test_bode_writes_png(small, tmp_path, capsys):
     out = tmp_path / "head.png"
-    assert main(["bode", "--output", "a_head", "--fmin", "1", "--fmax", "20", "--out", str(out)]) == 0
+    argv = ["bode", "--input", "F_feet", "--output", "a_head", "--fmin", "1", "--fmax", "20", "--out", str(out)]
+    assert main(argv) == 0
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     stdout = capsys.readouterr().out
     assert f"wrote {out}" in stdout and "a_head/F_feet" in stdout and "1-20 Hz" in stdout
+
+
+def test_bode_without_input_is_the_platform(small, tmp_path, capsys):
+    """No --excitation and no --input: base excitation, as in the library (the platform under the body)."""
+    assert main(["bode", "--output", "a_head", "--out", str(tmp_path / "t.png")]) == 0
+    assert "a_head/a_base" in capsys.readouterr().out
 
 
 def test_bode_base_excitation_pdf(small, tmp_path):
@@ -92,7 +99,7 @@ def test_bode_requires_out(capsys):
 @pytest.mark.parametrize("fmt", ["json", "mat"])
 def test_export_tf_round_trip(small, tmp_path, capsys, fmt):
     out = tmp_path / f"tf.{fmt}"
-    assert main(["export-tf", "--output", "a_head", "--output", "x_head", "--out", str(out)]) == 0
+    assert main(["export-tf", "--input", "F_feet", "--output", "a_head", "--output", "x_head", "--out", str(out)]) == 0
     assert f"wrote {out} ({fmt}; 2 channels of osc)" in capsys.readouterr().out
     back = (read_json if fmt == "json" else read_mat)(out)
     expected = small.to_statespace(inputs=["F_feet"], outputs=["a_head", "x_head"])
@@ -104,9 +111,10 @@ def test_export_tf_round_trip(small, tmp_path, capsys, fmt):
 
 def test_export_tf_csv_with_format_flag(small, tmp_path, capsys):
     out = tmp_path / "frf.txt"
-    argv = ["export-tf", "--format", "csv", "--fmin", "1", "--fmax", "10", "--points", "5", "--out", str(out)]
+    argv = ["export-tf", "--format", "csv", "--input", "F_feet", "--fmin", "1", "--fmax", "10", "--points", "5"]
+    argv += ["--out", str(out)]
     assert main(argv) == 0
-    frd = read_csv(out)
+    frd = read_response_csv(out)
     f = frd.frequency / (2 * np.pi)
     assert np.all(np.isclose(np.logspace(0, 1, 5)[:, None], f[None, :], rtol=1e-12).any(axis=1))  # the log grid
     extra = f[~np.isclose(f[:, None], np.logspace(0, 1, 5)[None, :], rtol=1e-12).any(axis=1)]
@@ -179,9 +187,9 @@ def test_cli_and_python_csv_defaults_agree(tmp_path, capsys):
 
     cli, python = tmp_path / "cli.csv", tmp_path / "python.csv"
     assert main(["export-tf", "--output", "a_head", "--out", str(cli)]) == 0
-    bd.export(bd.standing_model(), python, inputs="F_feet", outputs="a_head")
+    bd.export(bd.standing_model(), python, outputs="a_head")  # both: no input named, the platform
     assert cli.read_text() == python.read_text()
-    f = read_csv(cli).frequency / (2 * np.pi)
+    f = read_response_csv(cli).frequency / (2 * np.pi)
     assert (f[0], f[-1]) == (pytest.approx(0.5), pytest.approx(80.0)) and len(f) > 500  # whole-body band, refined
 
 

@@ -82,8 +82,12 @@ def test_every_command_shows_the_defaults_it_uses():
     assert checked == 12
 
 
-def test_log_frequencies_are_log_spaced_in_hz():
-    freqs = common.log_frequencies(argparse.Namespace(fmin=0.5, fmax=50.0, points=5))
+def test_the_log_grid_of_bode_and_export_is_log_spaced_in_hz():
+    from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
+
+    args = argparse.Namespace(fmin=0.5, fmax=50.0, points=5)
+    common.check_band(args)
+    freqs = frequency_grid(args.fmin, args.fmax, points=args.points)  # what bode and export-tf call
     np.testing.assert_allclose(freqs, [0.5, 0.5 * 10**0.5, 5.0, 5 * 10**0.5, 50.0], rtol=1e-12)
 
 
@@ -97,24 +101,29 @@ def test_log_frequencies_are_log_spaced_in_hz():
         (1.0, 2.0, 1, "--points = 1: needs at least 2 frequencies"),
     ],
 )
-def test_log_frequencies_refuse_bad_band(fmin, fmax, points, message):
+def test_check_band_refuses_bad_band(fmin, fmax, points, message):
     with pytest.raises(BiodynError) as info:
-        common.log_frequencies(argparse.Namespace(fmin=fmin, fmax=fmax, points=points))
+        common.check_band(argparse.Namespace(fmin=fmin, fmax=fmax, points=points))
     assert message in str(info.value)
 
 
 def test_signals_defaults_follow_the_excitation():
     ns = argparse.Namespace
-    assert common.signals(ns(excitation="force", input=None, output=None), ["a_head"]) == (["F_feet"], ["a_head"])
-    assert common.signals(ns(excitation="base", input=None, output=None)) == (["a_base"], None)
-    given = ns(excitation="base", input=["a_base"], output=["F_base", "a_head"])
-    assert common.signals(given, ["a_head"]) == (["a_base"], ["F_base", "a_head"])
+    assert common.chosen_signals(ns(excitation="force", input=None, output=None), ["a_head"]) == (
+        ["F_feet"],
+        ["a_head"],
+    )
+    assert common.chosen_signals(ns(excitation="base", input=None, output=None)) == (["a_base"], None)
+    assert common.chosen_signals(ns(excitation=None, input=None, output=None)) == (["a_base"], None)  # the default
+    given = ns(excitation=None, input=["F_hands"], output=["x_head"])
+    assert common.chosen_signals(given, ["a_head"]) == (["F_hands"], ["x_head"])
 
 
 def test_signal_options_default_input_help():
     parser = argparse.ArgumentParser()
     common.add_signal_options(parser, default_output="a_head")
-    assert _help_of(parser, "--input").endswith("default: F_feet (force) or a_base (base)")
+    assert _help_of(parser, "--input").endswith("default: a_base, or F_feet with --excitation force")
+    assert parser.parse_args([]).excitation is None  # inferred from --input by the library's rule
 
 
 def test_write_text_stdout_and_file(tmp_path, capsys):

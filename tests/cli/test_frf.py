@@ -27,7 +27,7 @@ def closed_form(freqs_hz):
 
 
 def test_frf_text_default_grid(small, capsys):
-    assert main(["frf", "--amplitude", "100"]) == 0
+    assert main(["frf", "--input", "F_feet", "--amplitude", "100"]) == 0
     out = capsys.readouterr().out
     assert "F_feet = 100 N" in out and "x_m (m)" in out
     lines = out.strip().splitlines()
@@ -38,7 +38,11 @@ def test_frf_text_default_grid(small, capsys):
 def test_frf_csv_matches_closed_form(small, tmp_path, capsys):
     out_file = tmp_path / "frf.csv"
     assert (
-        main(["frf", "--fmax", "5", "--step", "0.5", "--output", "x_m", "--output", "a_m", "--out", str(out_file)]) == 0
+        main(
+            ["frf", "--input", "F_feet", "--fmax", "5", "--step", "0.5", "--output", "x_m", "--output", "a_m"]
+            + ["--out", str(out_file)]
+        )
+        == 0
     )
     assert "wrote 11 frequencies x 8 columns" in capsys.readouterr().out
     table = pd.read_csv(out_file)
@@ -51,7 +55,8 @@ def test_frf_csv_matches_closed_form(small, tmp_path, capsys):
 
 def test_frf_matrix_inverse_json_thesis(capsys):
     from biodyn_ctrl.body.standing import thesis_model
-    from biodyn_ctrl.dynamics.frequency_domain.responses import force_response, frequency_grid
+    from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
+    from biodyn_ctrl.dynamics.frequency_domain.responses import force_response
 
     assert (
         main(["frf", "--thesis", "--input", "F_hands", "--amplitude", "100", "--method", "matrix-inverse", "--json"])
@@ -62,7 +67,7 @@ def test_frf_matrix_inverse_json_thesis(capsys):
     assert data["frequency (Hz)"] == frequency_grid(0, 40, 2).tolist()
     head = next(r for r in data["responses"] if r["output"] == "x_head")
     expected = force_response(
-        thesis_model(), "F_hands", frequency_grid(0, 40, 2), amplitude=100.0, quantities=["x"], method="state-space"
+        thesis_model(), "F_hands", frequency_grid(0, 40, 2), amplitude=100.0, quantities=["x"], algorithm="auto"
     ).amplitude("x_head")
     np.testing.assert_allclose(head["amplitude"], expected, rtol=1e-9)
     assert head["unit"] == "m"
@@ -98,10 +103,12 @@ def test_frf_base_excitation(small, capsys):
     ("argv", "message"),
     [
         (["frf", "--input", "F_nose"], "--input = 'F_nose': unknown signal; valid names are ['F_m', 'F_feet']"),
-        (["frf", "--output", "z_m"], "--output = 'z_m': unknown signal; did you mean 'x_m', 'v_m' or 'a_m'?"),
+        (["frf", "--input", "F_feet", "--output", "z_m"], "--output = 'z_m': is an output of excitation='base'"),
+        (["frf", "--output", "q_m"], "--output = 'q_m': unknown signal; did you mean 'a_m' or 'z_m'?"),
         (["frf", "--step", "3"], "--step = 3.0: the span"),
         (["frf", "--amplitude", "-5"], "--amplitude = -5.0: must be positive"),
         (["frf", "--excitation", "base", "--method", "matrix-inverse"], "excitation='force' only"),
+        (["frf", "--method", "matrix-inverse"], "--method = 'matrix-inverse': the matrix-inverse method handles"),
     ],
 )
 def test_frf_bad_input_one_line(small, capsys, argv, message):

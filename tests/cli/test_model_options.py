@@ -119,6 +119,6 @@ def test_model_and_subject_exclude_each_other(capsys):
     assert "not both" in capsys.readouterr().err
 
 
-def test_damping_options_without_kind_raise():
+def test_chosen_damping_without_kind_raises():
     with pytest.raises(BiodynError, match="--damping-ratio"):
-        common.damping_options(argparse.Namespace(damping=None, damping_ratio=[0.3], at_hz=None))
+        common.chosen_damping(argparse.Namespace(damping=None, damping_ratio=[0.3], at_hz=None))

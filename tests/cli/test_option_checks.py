@@ -54,7 +54,7 @@ def _run(argv, capsys, tmp_path):
         (["tables", "--markdown", "--out", "{tmp}/x.json"], "but --markdown asks for markdown"),
         (["tables", "--out", "{tmp}/x.mat"], "a .mat file is not written here"),
         (
-            ["bode", "--thesis", "--input", "a_base", "--out", "{tmp}/b.png"],
+            ["bode", "--thesis", "--excitation", "force", "--input", "a_base", "--out", "{tmp}/b.png"],
             "--input = 'a_base': is the platform acceleration of --excitation base; give --excitation base",
         ),
         (
@@ -62,7 +62,7 @@ def _run(argv, capsys, tmp_path):
             "--input = 'F_feet': is a force, but --excitation base drives the body by the platform acceleration",
         ),
         (
-            ["export-tf", "--thesis", "--input", "a_base", "--out", "{tmp}/x.json"],
+            ["export-tf", "--thesis", "--excitation", "force", "--input", "a_base", "--out", "{tmp}/x.json"],
             "--input = 'a_base': is the platform",
         ),
     ],
@@ -133,7 +133,9 @@ def test_export_tf_csv_uses_the_grid_options(capsys, tmp_path):
 
 def test_frf_warns_that_part_is_unused_for_files(capsys, tmp_path):
     status, out, err = _run(
-        ["frf", "--thesis", "--fmax", "4", "--part", "phase", "--out", "{tmp}/f.csv"], capsys, tmp_path
+        ["frf", "--thesis", "--input", "F_feet", "--fmax", "4", "--part", "phase", "--out", "{tmp}/f.csv"],
+        capsys,
+        tmp_path,
     )
     assert status == 0 and err == [
         "biodyn-ctrl frf: warning: --part does not apply to JSON or CSV output, which holds "
@@ -203,7 +205,10 @@ def test_population_warns_that_spread_and_cv_do_not_apply_to_measured_subjects(c
             ["modes", "--damping", "rayleigh", "--damping-ratio", "0.1"],
             "--at-hz = None: Rayleigh damping needs two frequencies",
         ),
-        (["report", "--out", "{tmp}/r", "--fmax", "-1", "--quiet"], "--fmax = -1.0: must be above --fmin = 0"),
+        (
+            ["report", "--out", "{tmp}/r", "--fmax", "-1", "--quiet"],
+            "--fmax = -1.0: must be a finite, non-negative frequency in Hz",
+        ),
         (["population", "--n", "5", "--chunk-size", "0", "--no-progress"], "--chunk-size = 0"),
         (["population", "--n", "5", "--cv", "body_mass=-1", "--no-progress"], "--cv body_mass = -1.0"),
         (
@@ -228,7 +233,8 @@ def test_simulate_errors_name_its_options(capsys, tmp_path):
     for argv, start in (
         (["--column", "a_bsae"], "--column = 'a_bsae': not in"),
         (["--output", "a_haed"], "--output = 'a_haed'"),
-        (["--input", "F_feet"], "--input = 'F_feet'"),
+        (["--input", "F_feet"], "--column = 'a_base': is in m/s^2, but input F_feet is in N"),  # a force: force
+        (["--excitation", "base", "--input", "F_feet"], "--input = 'F_feet'"),
         (["--out", "x.txt"], "--out = 'x.txt'"),
     ):
         status, _, err = _run(["simulate", str(record), "--thesis", *argv], capsys, tmp_path)
@@ -241,7 +247,8 @@ def test_simulate_errors_name_its_options(capsys, tmp_path):
 )
 def test_frf_default_grid_fits_any_range(fmin, fmax, step, capsys, tmp_path):
     status, _, err = _run(
-        ["frf", "--thesis", "--fmin", fmin, "--fmax", fmax, "--output", "x_head", "--out", "{tmp}/f.csv"],
+        ["frf", "--thesis", "--fmin", fmin, "--fmax", fmax, "--input", "F_feet", "--output", "x_head"]
+        + ["--out", "{tmp}/f.csv"],
         capsys,
         tmp_path,
     )
