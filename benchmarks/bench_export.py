@@ -2,7 +2,7 @@
 
 Run as ``python benchmarks/bench_export.py [--repeat 1] [--outputs all|a]``. Both routes compute
 the transfer functions of the same channels of the standing body (force excitation, its 19
-inputs and 45 outputs by default: what ``bd.export(body, "all.mat")`` writes):
+inputs and 45 outputs by default: what ``bd.export(body, "all.mat", excitation="force")`` writes):
 
 * one channel at a time, :func:`biodyn_ctrl.dynamics.frequency_domain.channels.channel_tf` in a loop, the obvious
   way: each call scales and balances the system, builds its check grid and solves for its
@@ -37,7 +37,7 @@ def main(argv=None) -> None:
     args = parser.parse_args(argv)
 
     body = standing_model()
-    system = body.to_statespace()
+    system = body.to_statespace("force")
     outputs = list(system.output_labels) if args.outputs == "all" else [f"a_{d}" for d in body.dofs]
     inputs = list(system.input_labels)
     print(

@@ -22,8 +22,8 @@ path = bd.export(system, Path(tempfile.mkdtemp()) / "head.json")
 back = bd.read_json(path)
 
 freqs_hz = np.geomspace(0.5, 80.0, 1500)
-original = bd.statespace_response(system, freqs_hz).amplitude("a_head")
-read_back = bd.statespace_response(back, freqs_hz).amplitude("a_head")
+original = bd.frequency_response(system, freqs_hz).amplitude("a_head")
+read_back = bd.frequency_response(back, freqs_hz).amplitude("a_head")
 print(f"largest relative difference: {np.max(np.abs(read_back - original) / original):.1e}")
 
 fig, ax = plt.subplots(figsize=(7.0, 4.0), layout="constrained")

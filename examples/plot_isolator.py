@@ -24,7 +24,7 @@ for f_iso, zeta in ((3.0, 0.1), (3.0, 0.3)):
     k = total * (2 * np.pi * f_iso) ** 2
     c = 2 * zeta * np.sqrt(k * total)
     mounted = bd.mount(body, bd.isolator(20.0, k, c))
-    head = bd.statespace_response(mounted[mounted.output_labels.index("a_head"), 0], freqs_hz)
+    head = bd.frequency_response(mounted, freqs_hz, outputs="a_head")
     ax.loglog(freqs_hz, head.amplitude("a_head"), label=f"isolator {f_iso:g} Hz, ζ = {zeta:g}")
 ax.axhline(1.0, color="0.5", lw=0.8)
 ax.set_xlabel("frequency (Hz)")
