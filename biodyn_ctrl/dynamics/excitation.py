@@ -31,6 +31,21 @@ EXCITATIONS = ("force", "base")
 DEFAULT_EXCITATION = "base"
 
 
+#: For each excitation given: the kind of input that contradicts it, and what the refusal says.
+_CONTRADICTIONS = {
+    "force": (
+        "base",
+        "is the platform acceleration of excitation='base', but excitation='force' was given; leave out "
+        "excitation (the inputs tell it) or name force inputs (F_feet, F_hands, F_<dof>)",
+    ),
+    "base": (
+        "force",
+        "is a force, but excitation='base' drives the body by the platform acceleration a_base only; "
+        "leave out excitation (the inputs tell it) or give excitation='force'",
+    ),
+}
+
+
 def _input_kind(name) -> str | None:
     """``"force"`` for ``F_…``, ``"base"`` for ``a_base``, None for any other name (refused later, by name)."""
     if not isinstance(name, str):
@@ -88,25 +103,11 @@ def infer_excitation(excitation: str | None = None, inputs=None) -> str:
     else:
         names = []  # None, or something the check of the names refuses
     kinds = {name: _input_kind(name) for name in names}
-    if excitation == "force":
+    if excitation is not None:  # given: it wins, and an input of the other kind is refused
+        other, reason = _CONTRADICTIONS[excitation]
         for name, kind in kinds.items():
-            if kind == "base":
-                raise BiodynError(
-                    "inputs",
-                    name,
-                    "is the platform acceleration of excitation='base', but excitation='force' was given; leave out "
-                    "excitation (the inputs tell it) or name force inputs (F_feet, F_hands, F_<dof>)",
-                )
-        return excitation
-    if excitation == "base":
-        for name, kind in kinds.items():
-            if kind == "force":
-                raise BiodynError(
-                    "inputs",
-                    name,
-                    "is a force, but excitation='base' drives the body by the platform acceleration a_base only; "
-                    "leave out excitation (the inputs tell it) or give excitation='force'",
-                )
+            if kind == other:
+                raise BiodynError("inputs", name, reason)
         return excitation
     found = {kind for kind in kinds.values() if kind is not None}
     if len(found) > 1:
