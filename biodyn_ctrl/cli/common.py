@@ -1,7 +1,7 @@
 """What the run functions of several commands share: the model the options choose, the signals, the output.
 
 The options themselves are declared in :mod:`biodyn_ctrl.cli.options`; the helpers here turn
-their parsed values into a model (:func:`load_model`), a choice of signals (:func:`signals`)
+their parsed values into a model (:func:`load_model`), a choice of signals (:func:`chosen_signals`)
 and written output (:func:`write_text`, :func:`write_json`, :func:`json_records`), the same way
 in every command. ``options`` is a command's typed options (or any object with the attributes).
 """
@@ -17,10 +17,10 @@ from biodyn_ctrl.cli.options import MODEL_FILE, excluded_given
 from biodyn_ctrl.errors import BiodynError
 
 __all__ = [
-    "signals",
+    "chosen_signals",
     "named_or_file_model",
     "base_model",
-    "damping_options",
+    "chosen_damping",
     "load_model",
     "json_records",
     "write_text",
@@ -28,7 +28,7 @@ __all__ = [
 ]
 
 
-def signals(options, default_outputs: list[str] | None = None) -> tuple[list[str], list[str] | None]:
+def chosen_signals(options, default_outputs: list[str] | None = None) -> tuple[list[str], list[str] | None]:
     """The inputs and outputs the options of :func:`~biodyn_ctrl.cli.options.signal_options` ask for.
 
     Parameters
@@ -41,15 +41,15 @@ def signals(options, default_outputs: list[str] | None = None) -> tuple[list[str
     Returns
     -------
     tuple
-        ``(inputs, outputs)``: ``--input`` or F_feet (force) / a_base (base), and
-        ``--output`` or ``default_outputs``.
+        ``(inputs, outputs)``: ``--input``, or without it F_feet for ``--excitation force``
+        and a_base otherwise (base, the default excitation); ``--output`` or ``default_outputs``.
 
     Examples
     --------
     >>> from argparse import Namespace
-    >>> signals(Namespace(excitation="base", input=None, output=None), ["a_head"])
+    >>> chosen_signals(Namespace(excitation=None, input=None, output=None), ["a_head"])
     (['a_base'], ['a_head'])
-    >>> signals(Namespace(excitation="force", input=None, output=None))
+    >>> chosen_signals(Namespace(excitation="force", input=None, output=None))
     (['F_feet'], None)
     """
     inputs = options.input or (["F_feet"] if options.excitation == "force" else ["a_base"])
@@ -107,7 +107,7 @@ def base_model(options):
     return standing_model()
 
 
-def damping_options(options) -> dict | None:
+def chosen_damping(options) -> dict | None:
     """``{"kind", "damping_ratio", "at_hz"}`` from ``--damping``, ``--damping-ratio``, ``--at-hz``; None without them.
 
     Raises
@@ -118,7 +118,7 @@ def damping_options(options) -> dict | None:
     Examples
     --------
     >>> from argparse import Namespace
-    >>> damping_options(Namespace(damping="modal", damping_ratio=[0.3], at_hz=None))
+    >>> chosen_damping(Namespace(damping="modal", damping_ratio=[0.3], at_hz=None))
     {'kind': 'modal', 'damping_ratio': 0.3, 'at_hz': None}
     """
     kind, ratios, at_hz = options.damping, options.damping_ratio, options.at_hz
@@ -162,7 +162,7 @@ def load_model(options):
     'modal'
     """
     model = base_model(options)
-    damping = damping_options(options)
+    damping = chosen_damping(options)
     if damping is None:
         return model
     return model.with_damping(damping["kind"], damping_ratio=damping["damping_ratio"], at_hz=damping["at_hz"])

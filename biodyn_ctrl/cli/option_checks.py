@@ -12,7 +12,8 @@ A command's options are declared, and parsed one by one, as its table says
   (``fmax_hz``, ``outputs``) replaced by the option the user typed (``--fmax``, ``--output``), as
   :func:`biodyn_ctrl.cli.main` applies with each command's ``option_fields``;
 * :func:`grid_step` -- the ``--step`` of an even grid, by default one that fits the range;
-  :func:`check_band` and :func:`log_frequencies` -- ``--fmin``, ``--fmax``, ``--points`` of a log grid.
+  :func:`check_band` -- ``--fmin``, ``--fmax``, ``--points`` of a log grid (its points:
+  :func:`~biodyn_ctrl.dynamics.frequency_domain.grids.frequency_grid`).
 
 ``options`` is a command's typed options (:mod:`biodyn_ctrl.cli.commands`) or any object with
 the attributes named.
@@ -36,7 +37,6 @@ __all__ = [
     "check_excitation",
     "grid_step",
     "check_band",
-    "log_frequencies",
 ]
 
 #: Suffixes that name a file format: a command refuses one that names a format it does not write
@@ -247,7 +247,7 @@ def check_excitation(options) -> None:
 
 
 def grid_step(options, preferred_hz: float = 2.0) -> float:
-    """``--step``, or without it the step that fits ``--fmin`` to ``--fmax`` (:func:`~biodyn_ctrl.dynamics.frequency_domain.responses.fitting_step_hz`).
+    """``--step``, or without it the step that fits ``--fmin`` to ``--fmax`` (:func:`~biodyn_ctrl.dynamics.frequency_domain.grids.fitting_step_hz`).
 
     Examples
     --------
@@ -257,7 +257,7 @@ def grid_step(options, preferred_hz: float = 2.0) -> float:
     """
     if options.step is not None:
         return options.step
-    from biodyn_ctrl.dynamics.frequency_domain.responses import fitting_step_hz
+    from biodyn_ctrl.dynamics.frequency_domain.grids import fitting_step_hz
 
     return fitting_step_hz(options.fmin, options.fmax, preferred_hz)
 
@@ -292,35 +292,3 @@ def check_band(options) -> None:
     if options.points < 2:
         raise BiodynError("--points", options.points, "needs at least 2 frequencies")
     frequency_count("--points", options.points, options.points, fix="ask for fewer points")
-
-
-def log_frequencies(options, system=None):
-    """The ``--points`` log-spaced frequencies in Hz from ``--fmin`` to ``--fmax``, checked.
-
-    Parameters
-    ----------
-    options
-        Parsed options with ``fmin``, ``fmax`` (Hz) and ``points``.
-    system : control.StateSpace, optional
-        Add dense points at its light modes, as :func:`~biodyn_ctrl.dynamics.frequency_domain.solve.frequency_grid_hz` does.
-
-    Returns
-    -------
-    numpy.ndarray
-        Frequencies in Hz.
-
-    Raises
-    ------
-    BiodynError
-        As :func:`check_band`.
-
-    Examples
-    --------
-    >>> from argparse import Namespace
-    >>> log_frequencies(Namespace(fmin=1.0, fmax=100.0, points=3)).tolist()
-    [1.0, 10.0, 100.0]
-    """
-    from biodyn_ctrl.dynamics.frequency_domain.solve import frequency_grid_hz
-
-    check_band(options)
-    return frequency_grid_hz(system, freqs_hz=(options.fmin, options.fmax), num=options.points)

@@ -232,21 +232,20 @@ MODEL_OPTIONS = (
 
 # ----------------------------------------------------------------------------------- which signals
 #: What ``--input`` defaults to, as :func:`signal_options` says in ``--help``.
-DEFAULT_INPUT_HELP = "F_feet (force) or a_base (base)"
+DEFAULT_INPUT_HELP = "a_base, or F_feet with --excitation force"
 
 
-def signal_options(
-    *, default_output: str, default_input: str = DEFAULT_INPUT_HELP, excitation: str | None = "force"
-) -> tuple[Option, ...]:
+def signal_options(*, default_output: str, default_input: str = DEFAULT_INPUT_HELP) -> tuple[Option, ...]:
     """``--excitation``, repeatable ``--input`` and ``--output`` (also spelt ``--inputs``, ``--outputs``).
+
+    ``--excitation`` parses to None when not given: the command infers it from ``--input`` by the
+    library's rule (:func:`~biodyn_ctrl.dynamics.excitation.infer_excitation`: a force input is
+    force excitation, otherwise base).
 
     Parameters
     ----------
     default_output, default_input : str
-        What ``--help`` says the outputs and inputs default to (see :func:`biodyn_ctrl.cli.common.signals`).
-    excitation : str or None, optional
-        The parsed ``--excitation`` when not given; None lets a command tell "not given" from
-        ``--excitation force`` (``--help`` says force either way).
+        What ``--help`` says the outputs and inputs default to (see :func:`biodyn_ctrl.cli.common.chosen_signals`).
 
     Examples
     --------
@@ -254,14 +253,15 @@ def signal_options(
     >>> add_options(parser, signal_options(default_output="a_head"))
     >>> args = parser.parse_args(["--output", "a_head", "--outputs", "x_head"])
     >>> args.excitation, args.input, args.output
-    ('force', None, ['a_head', 'x_head'])
+    (None, None, ['a_head', 'x_head'])
     """
     return (
         Option(
             "--excitation",
-            "force inputs at the masses, or base (platform) acceleration a_base; default: force",
+            "force inputs at the masses, or base (platform) acceleration a_base; default: what --input names "
+            "(F_...: force, a_base: base), base without --input",
             choices=("force", "base"),
-            default=excitation,
+            default=None,
             fields=("excitation",),
         ),
         Option(

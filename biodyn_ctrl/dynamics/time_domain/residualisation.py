@@ -41,6 +41,7 @@ import scipy.linalg
 from biodyn_ctrl.dynamics.eigenbasis import modal_basis
 from biodyn_ctrl.dynamics.frequency_domain.pole_residue import MAX_CONDITION
 from biodyn_ctrl.dynamics.frequency_domain.solve import refine_at_poles
+from biodyn_ctrl.dynamics.systems import as_system
 from biodyn_ctrl.errors import BiodynError
 from biodyn_ctrl.validation import finite_number
 
@@ -369,13 +370,16 @@ def lowest_rate(system: control.StateSpace, band_hz: float) -> float:
     return float(2.0 * band_hz)
 
 
-def minimum_sample_rate(system, band_hz=None, excitation: str = "base", inputs=None, outputs=None) -> float:
+def minimum_sample_rate(
+    model_or_system, band_hz=None, excitation: str | None = None, inputs=None, outputs=None
+) -> float:
     """The sample rate above which a simulation is exact, or accepted for a record's band, Hz.
 
     Parameters
     ----------
-    system : LumpedModel or control.StateSpace
-        A model or a continuous-time system, time in s.
+    model_or_system : LumpedModel or control.StateSpace
+        A model or a continuous-time system, time in s
+        (:func:`~biodyn_ctrl.dynamics.systems.as_system`).
     band_hz : float, optional
         The record's band (its content that matters), Hz. Without it: the rate above which
         no mode is residualised -- twice the fastest ringing (damped) frequency
@@ -386,7 +390,8 @@ def minimum_sample_rate(system, band_hz=None, excitation: str = "base", inputs=N
         0 to ``band_hz`` (:func:`lowest_rate`; see the module notes).
     excitation, inputs, outputs
         With ``band_hz`` and a model: the channels that matter, as in
-        :func:`~biodyn_ctrl.dynamics.time_domain.simulation.simulate` (a system: all of its own).
+        :func:`~biodyn_ctrl.dynamics.time_domain.simulation.simulate` (``excitation`` None:
+        inferred from ``inputs``, ``"base"`` when none is named; a system: all of its own).
 
     Returns
     -------
@@ -403,12 +408,14 @@ def minimum_sample_rate(system, band_hz=None, excitation: str = "base", inputs=N
     >>> round(minimum_sample_rate(osc), 3), round(minimum_sample_rate(osc, band_hz=1.0), 3)
     (31.829, 2.0)
     """
-    if hasattr(system, "M") and hasattr(system, "K"):
-        from biodyn_ctrl.dynamics.systems import to_statespace
-
-        system = to_statespace(system, excitation, inputs=inputs, outputs=outputs)
-    if not isinstance(system, control.StateSpace) or not system.isctime(strict=True):
-        raise BiodynError("system", type(system).__name__, "must be a LumpedModel or a continuous-time StateSpace")
+    if isinstance(model_or_system, control.StateSpace):
+        system = model_or_system  # all of its own channels
+    else:
+        system = as_system(model_or_system, excitation=excitation, inputs=inputs, outputs=outputs)
+    if not system.isctime(strict=True):
+        raise BiodynError(
+            "model_or_system", system.name, "must be a continuous-time system (dt = 0); this one is discrete"
+        )
     if band_hz is None:
         ringing, _ = ringing_frequencies(system.A)
         return float(2.0 * ringing[0]) if ringing.size else 0.0
