@@ -23,6 +23,7 @@ import numpy as np
 from biodyn_ctrl.errors import BiodynError
 
 __all__ = [
+    "check_signal_name",
     "FIGURE_SUFFIXES",
     "WHOLE_BODY_BAND_HZ",
     "MAX_FREQUENCIES",
@@ -423,3 +424,27 @@ def figure_path(path) -> Path | None:
     if path.suffix.lower() not in FIGURE_SUFFIXES:
         raise BiodynError("path", str(path), f"figure files must end in one of {list(FIGURE_SUFFIXES)}")
     return path
+
+
+def check_signal_name(field: str, name: str) -> None:
+    """Refuse a name python-control cannot take as a signal: it reserves ``"."`` for ``system.signal``.
+
+    Raises
+    ------
+    BiodynError
+        Naming ``field`` and the name, before python-control's own ValueError.
+
+    Examples
+    --------
+    >>> check_signal_name("masses", "a.b")
+    Traceback (most recent call last):
+    ...
+    biodyn_ctrl.errors.BiodynError: masses = 'a.b': a name may not contain '.' (python-control reads 'system.signal' in it); write it with '_', e.g. 'a_b'
+    """
+    if "." in str(name):
+        raise BiodynError(
+            field,
+            name,
+            "a name may not contain '.' (python-control reads 'system.signal' in it); "
+            f"write it with '_', e.g. {str(name).replace('.', '_')!r}",
+        )

@@ -4,21 +4,21 @@ from __future__ import annotations
 
 from biodyn_ctrl.cli import common
 from biodyn_ctrl.cli.commands import Command
-from biodyn_ctrl.cli.option_checks import check_band, check_excitation, log_frequencies
+from biodyn_ctrl.cli.option_checks import check_band, check_excitation
 from biodyn_ctrl.cli.options import MODEL_OPTIONS, Option, frequency_options, out_option, signal_options
 
 #: The whole-body band in Hz, bd.bode's default for a body model: biodyn_ctrl.validation.WHOLE_BODY_BAND_HZ,
 #: written out so that --help imports no NumPy (a test checks they are equal).
 BAND_HZ = (0.5, 80.0)
 
-__all__ = ["COMMAND", "OPTIONS", "signals", "run"]
+__all__ = ["COMMAND", "OPTIONS", "bode_signals", "run"]
 
 EXAMPLES = """  biodyn-ctrl bode --input F_feet --output a_head --out head.png
         head acceleration per force on the feet, preset subject, 0.5-80 Hz (the whole-body band)
   biodyn-ctrl bode --thesis --input F_hands --output a_head --output a_lower_torso --out hands.svg
-  biodyn-ctrl bode --excitation base --input a_base --output a_head --fmin 0.1 --fmax 100 --out trans.pdf
-        head/platform transmissibility
-  biodyn-ctrl bode --subject me.yaml --output x_head --db --no-phase --out head.png
+  biodyn-ctrl bode --input a_base --output a_head --fmin 0.1 --fmax 100 --out trans.pdf
+        head/platform transmissibility (without --input the platform drives the body: base excitation)
+  biodyn-ctrl bode --subject me.yaml --input F_feet --output x_head --db --no-phase --out head.png
 
 Frequencies are in Hz; the file type (PNG, SVG, PDF) follows the suffix of --out. Every
 --input/--output pair is drawn, overlaid (--inputs/--outputs are the same options). The
@@ -38,7 +38,7 @@ OPTIONS = (
 )
 
 
-def signals(options) -> tuple[list[str], list[str]]:
+def bode_signals(options) -> tuple[list[str], list[str]]:
     """The inputs and outputs the options ask for, with the excitation's defaults.
 
     Parameters
@@ -52,10 +52,10 @@ def signals(options) -> tuple[list[str], list[str]]:
 
     Examples
     --------
-    >>> signals(COMMAND.parse(["--excitation", "base", "--out", "t.png"]))
+    >>> bode_signals(COMMAND.parse(["--out", "t.png"]))
     (['a_base'], ['a_head'])
     """
-    return common.signals(options, ["a_head"])
+    return common.chosen_signals(options, ["a_head"])
 
 
 def run(options) -> int:
@@ -72,14 +72,15 @@ def run(options) -> int:
         0; bad input raises :class:`~biodyn_ctrl.errors.BiodynError`, which
         :func:`biodyn_ctrl.cli.main` turns into one line on stderr and status 2.
     """
+    from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
     from biodyn_ctrl.plots.frequency_plots import bode
 
     check_band(options)
     check_excitation(options)  # a_base with force excitation, a force with base: refused
-    inputs, outputs = signals(options)
+    inputs, outputs = bode_signals(options)
     model = common.load_model(options)  # looked up at call time, so tests can substitute a model
-    sys = model.to_statespace(excitation=options.excitation)
-    freqs = log_frequencies(options, sys)  # the log grid, plus points that resolve light peaks
+    # the log grid, plus points that resolve light peaks
+    freqs = frequency_grid(options.fmin, options.fmax, points=options.points, resolve=model)
     bode(
         model,
         inputs,

@@ -13,7 +13,6 @@ from biodyn_ctrl.cli.option_checks import (
     check_band,
     check_excitation,
     given,
-    log_frequencies,
     output_format,
     warn_unused,
 )
@@ -73,6 +72,7 @@ def run(options) -> int:
     """
     from biodyn_ctrl.dynamics.files.tf_files import export
     from biodyn_ctrl.dynamics.frequency_domain.channels import CoefficientPrecisionWarning
+    from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
 
     fmt = output_format(
         "--out", options.out, OUT_FORMATS, chosen=options.format, chosen_option=f"--format {options.format}"
@@ -89,10 +89,13 @@ def run(options) -> int:
             "CSV export holds a frequency grid)",
         )
     check_excitation(options)  # a_base with force excitation, a force with base: refused
-    inputs, outputs = common.signals(options, ["a_head"])
+    inputs, outputs = common.chosen_signals(options, ["a_head"])
     model = common.load_model(options)  # looked up at call time, so tests can substitute a model
-    system = model.to_statespace(excitation=options.excitation)
-    grid_hz = {"freqs_hz": log_frequencies(options, system)} if fmt == "csv" else {}
+    system = model.to_statespace(excitation=options.excitation, inputs=inputs)
+    if fmt == "csv":  # the log grid, plus points that resolve light peaks
+        grid_hz = {"freqs_hz": frequency_grid(options.fmin, options.fmax, points=options.points, resolve=system)}
+    else:
+        grid_hz = {}
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", CoefficientPrecisionWarning)
         export(system, options.out, fmt, inputs, outputs, **grid_hz)

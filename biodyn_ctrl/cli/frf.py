@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import sys
-from dataclasses import replace
 
 from biodyn_ctrl.cli import common
 from biodyn_ctrl.cli.commands import Command
@@ -59,8 +58,8 @@ is angle(X) in degrees: an input F sin(wt) gives |X| F sin(wt + phase)."""
 #: The options of ``biodyn-ctrl frf``, in the order ``--help`` lists them.
 OPTIONS = (
     *MODEL_OPTIONS,
-    # --excitation None when not given (force), so that --quantity can refuse a force given
-    *signal_options(default_output="x_<every segment> (force) or a_<every segment> (base)", excitation=None),
+    # --excitation None when not given (inferred from --input), so that --quantity can refuse a force given
+    *signal_options(default_output="x_<every segment> (force) or a_<every segment> (base)"),
     *frequency_options(fmin=0.0, fmax=40.0, step=2.0),
     Option(
         "--amplitude",
@@ -74,7 +73,7 @@ OPTIONS = (
         "C(jwI-A)^-1 B + D, or the thesis's eq. 6.4 (force excitation only); default state-space",
         choices=("state-space", "matrix-inverse"),
         default="state-space",
-        fields=("method",),
+        fields=("method", "algorithm"),
     ),
     Option(
         "--part",
@@ -117,11 +116,12 @@ def compute(options):
 
     Examples
     --------
-    >>> model, frf = compute(COMMAND.parse(["--thesis", "--fmax", "4", "--output", "x_head"]))
+    >>> model, frf = compute(COMMAND.parse(["--thesis", "--fmax", "4", "--input", "F_feet", "--output", "x_head"]))
     >>> frf.freqs_hz.tolist(), frf.outputs, frf.inputs
     ([0.0, 2.0, 4.0], ('x_head',), ('F_feet',))
     """
-    from biodyn_ctrl.dynamics.frequency_domain.responses import frequency_grid, frequency_response
+    from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
+    from biodyn_ctrl.dynamics.frequency_domain.responses import frequency_response
 
     if options.quantity and options.excitation == "force":
         raise BiodynError(
@@ -129,7 +129,6 @@ def compute(options):
             "force",
             f"--quantity {options.quantity} is a response to platform motion (base excitation); leave out --excitation",
         )
-    options = replace(options, excitation=_excitation(options))
     model = common.load_model(options)  # looked up at call time, so tests can substitute a model
     freqs = frequency_grid(options.fmin, options.fmax, grid_step(options))  # without --step, one that fits the range
     if options.quantity:
@@ -137,22 +136,24 @@ def compute(options):
     if options.to:
         raise BiodynError("--to", options.to[0], "applies to --quantity transmissibility only")
     check_excitation(options)  # a_base with force excitation, a force with base: refused
-    inputs, outputs = common.signals(options)  # outputs None: the library's default, every segment
+    inputs, outputs = common.chosen_signals(options)  # outputs None: the library's default, every segment
     frf = frequency_response(
         model,
         freqs,
-        options.excitation,
         inputs=inputs,
         outputs=outputs,
+        excitation=_excitation(options),
         amplitude=options.amplitude,
-        method=options.method,
+        algorithm="auto" if options.method == "state-space" else options.method,
     )
     return model, frf
 
 
 def _excitation(options) -> str:
-    """``--excitation``, or force when it is not given."""
-    return options.excitation or "force"
+    """``--excitation``, else what ``--input`` names (F_...: force), else base: the library's rule."""
+    from biodyn_ctrl.dynamics.excitation import infer_excitation
+
+    return infer_excitation(options.excitation, options.input)
 
 
 def _named_quantity(options, model, freqs):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import sys
 import warnings
+from dataclasses import replace
 from pathlib import Path
 
 from biodyn_ctrl.cli import common
@@ -23,13 +24,14 @@ EXAMPLES = """  biodyn-ctrl simulate platform.csv --output a_head --output F_bas
   biodyn-ctrl simulate platform.csv --thesis --column a_z --output a_head --weighting Wk --duration 8h
         the same through the published model, and the head's a_w, MTVV, VDV, A(8) and verdicts
   biodyn-ctrl simulate platform.csv --output a_head --weighting Wk --duration 2h --json
-  biodyn-ctrl simulate push.csv --excitation force --input F_feet --column F --output x_head --hold foh
+  biodyn-ctrl simulate push.csv --input F_feet --column F --output x_head --hold foh
+        forces: naming a force input is force excitation (or say --excitation force)
 
 FILE is a CSV (or Parquet, HDF5, UFF; see 'biodyn-ctrl exposure --help') with a header row: a time column ('time (s)' or 't [s]') and one column per
 channel with its unit ('a_z (m/s^2)', 'a_z [g]', 'F (N)'); base excitation needs an
 acceleration column (a_base), force excitation a force column per --input (an input group
 such as F_feet applies the value at each of its masses). Any sample rate: modes that ring at
-or above fs/2 (--model calibrated at 500 Hz: its 601 Hz mode) are residualised -- their static
+or above fs/2 (--model thesis at 500 Hz: its 499.6 Hz mode) are residualised -- their static
 part kept, so the body still weighs its whole mass -- and a note on stderr says which and the
 change this makes in the record's band (0 to --band HZ, default fs/2.56); a rate so low that
 the change exceeds 1 % is refused with the rate that would do. The output CSV has the column 'time (s)' and one column per
@@ -53,9 +55,10 @@ OPTIONS = (
     *MODEL_OPTIONS,
     Option(
         "--excitation",
-        "base: platform acceleration a_base under the feet; force: forces at --input; default: base",
+        "base: platform acceleration a_base under the feet; force: forces at --input; default: what --input "
+        "names (F_...: force), base without --input",
         choices=("base", "force"),
-        default="base",
+        default=None,
         fields=("excitation",),
     ),
     Option(
@@ -165,6 +168,10 @@ def run(options) -> int:
     """Simulate block by block; write the response and (with --weighting) print the metrics. Returns 0."""
     daily = _check_options(options)
     check_excitation(options)  # a_base with force excitation, a force with base: refused
+    from biodyn_ctrl.dynamics.excitation import infer_excitation
+
+    # given, else what --input names (base without): the printed summary says which
+    options = replace(options, excitation=infer_excitation(options.excitation, options.input))
     if options.excitation == "force" and not options.input:
         raise BiodynError("--input", None, "force excitation needs the force input(s), e.g. --input F_feet")
     if options.block_size <= 0:

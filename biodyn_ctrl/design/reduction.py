@@ -26,7 +26,7 @@
 contribution of the dropped modes goes into the direct term, so that the reduced model keeps
 the full model's gain at 0 Hz -- a reduced body weighs its whole mass, its transmissibilities
 are 1 at 0 Hz (residualisation; ``"matchdc"`` for balanced truncation). Dropping the calibrated
-body's modes above 100 Hz without it loses the feet's share: 66.50 kg of its 68.44 kg.
+body's poles above 100 Hz without it loses their static share: 61.62 kg of its 68.44 kg.
 """
 
 from __future__ import annotations
@@ -373,15 +373,16 @@ def reduce(
     >>> full.nstates, small.nstates, small.output_labels
     (30, 18, ['a_head', 'F_base'])
 
-    Without the calibrated body's modes above 100 Hz (its feet, 274 Hz, and 601 Hz) it still
-    weighs 68.44 kg (``F_base/a_base`` at 0 Hz); plain truncation would lose the feet's share:
+    Without the calibrated body's poles above 100 Hz (the real poles of its dashpots, 112 Hz and
+    up) it still weighs 68.44 kg (``F_base/a_base`` at 0 Hz); plain truncation would lose their
+    static share:
 
     >>> from biodyn_ctrl import calibrated_model
     >>> body = calibrated_model().to_statespace("base", outputs=["a_head", "F_base"])
     >>> [round(float(m), 2) for m in reduce(body, max_frequency_hz=100.0).dcgain().ravel()]
     [1.0, 68.44]
     >>> round(float(reduce(body, max_frequency_hz=100.0, match_dc=False).dcgain().ravel()[1]), 2)
-    66.5
+    61.62
     """
     if method not in REDUCTION_METHODS:
         raise BiodynError("method", method, f"use one of {list(REDUCTION_METHODS)}")

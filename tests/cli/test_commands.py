@@ -41,11 +41,12 @@ def test_typed_options_are_frozen_and_converted():
     options = COMMANDS["bode"].parse(["--fmax", "20", "--output", "a_head", "--output", "x_head", "--out", "b.png"])
     assert type(options).__name__ == "BodeOptions"
     assert (options.fmax, options.points, options.output, options.db) == (20.0, 500, ["a_head", "x_head"], False)
-    assert isinstance(options.out, Path) and options.excitation == "force"
+    assert isinstance(options.out, Path) and options.excitation is None  # not given: inferred from --input
     with pytest.raises(dataclasses.FrozenInstanceError):
         options.fmax = 10.0
     hints = {f.name: f.type for f in dataclasses.fields(type(options))}
     assert (hints["fmax"], hints["points"], hints["db"], hints["output"]) == (float, int, bool, list[str] | None)
+    assert hints["excitation"] == str | None
 
 
 def test_run_receives_the_typed_options(capsys):
@@ -66,10 +67,11 @@ def test_shared_groups_are_the_same_declarations_in_every_command():
     assert sorted(c.name for c in takers) == ["bode", "export-tf", "fit", "frf", "modes", "simulate"]
     for command in takers:
         assert all(any(o is shared for o in command.options) for shared in MODEL_OPTIONS), command.name
-    force_default = signal_options(default_output="a_head")[0]
-    for name in ("bode", "export-tf", "frf"):
+    declared = signal_options(default_output="a_head")[0]
+    for name in ("bode", "export-tf", "frf"):  # not given: None, inferred from --input by the library's rule
         excitation = next(o for o in COMMANDS[name].options if o.flags == ("--excitation",))
-        assert excitation.help == force_default.help and excitation.fields == ("excitation",)
+        assert excitation.help == declared.help and excitation.fields == ("excitation",)
+        assert excitation.default is None
 
 
 def test_option_fields_come_from_the_options_that_feed_them():
@@ -80,6 +82,7 @@ def test_option_fields_come_from_the_options_that_feed_them():
         "--plot",
         "--damping-ratio",
     )
+    assert frf["algorithm"] == frf["method"] == "--method"  # --method state-space is algorithm="auto"
     assert "fmax" not in COMMANDS["bode"].option_fields  # a log grid is checked as options, not fed as fields
     assert COMMANDS["tables"].option_fields == {} and COMMANDS["exposure"].option_fields == {}
 

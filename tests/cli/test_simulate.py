@@ -158,7 +158,7 @@ def test_help_lists_examples(capsys):
     assert exit_info.value.code == 0
     text = capsys.readouterr().out
     assert "examples:" in text and "--weighting Wk --duration 8h" in text
-    assert "--band HZ" in text and "residualised" in text and "601 Hz mode" in text
+    assert "--band HZ" in text and "residualised" in text and "499.6 Hz mode" in text
 
 
 # ---------------------------------------------------------------- bad input: one line, exit 2
@@ -188,36 +188,49 @@ def test_non_uniform_time(tmp_path, capsys):
     assert status == 2 and "not uniform" in one_error_line(err, "time (s)")
 
 
-def test_calibrated_body_on_a_500_hz_record(tmp_path, capsys):
-    """Its 601 Hz mode rings above fs/2: residualised, one note on stderr, the samples of the Python API."""
+@pytest.mark.parametrize("name", ["calibrated", "calibrated_seated", "thesis"])
+def test_a_named_body_on_a_500_hz_record(tmp_path, capsys, name):
+    """The thesis body's 499.6 Hz mode rings above fs/2: residualised, one note on stderr; the calibrated
+    bodies ring below 16 Hz: no note. Either way the samples are those of the Python API."""
+    import warnings
+
+    from biodyn_ctrl.body.standing import thesis_model
     from biodyn_ctrl.dynamics.time_domain.residualisation import ResidualisationWarning
     from biodyn_ctrl.studies.calibration import calibrated_model
 
+    build = {
+        "calibrated": calibrated_model,
+        "calibrated_seated": lambda: calibrated_model(posture="seated"),
+        "thesis": thesis_model,
+    }[name]
     src = write_platform(tmp_path / "seat.csv", fs=500.0)
     out = tmp_path / "body.csv"
-    status, stdout, err = run(
-        capsys, src, "--model", "calibrated", "--output", "a_head", "--output", "F_base", "--out", out
-    )
+    status, stdout, err = run(capsys, src, "--model", name, "--output", "a_head", "--output", "F_base", "--out", out)
     assert status == 0 and stdout.strip() == f"wrote 2000 samples x 2 outputs to {out}"
     note = err.strip().splitlines()
-    assert len(note) == 1 and note[0].startswith("biodyn-ctrl simulate: note: fs = 500 Hz: 1 mode of calibrated")
-    assert "601.1 Hz" in note[0] and "residualised" in note[0]
-    with pytest.warns(ResidualisationWarning):
-        expected = simulate(calibrated_model(), read_csv(src), outputs=["a_head", "F_base"])
+    if name == "thesis":
+        assert len(note) == 1 and note[0].startswith("biodyn-ctrl simulate: note: fs = 500 Hz: 1 mode of thesis")
+        assert "499.6 Hz" in note[0] and "residualised" in note[0]
+    else:
+        assert note == []
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        expected = simulate(build(), read_csv(src), outputs=["a_head", "F_base"])
+    assert len([w for w in caught if issubclass(w.category, ResidualisationWarning)]) == len(note)
     table = pd.read_csv(out)
     np.testing.assert_allclose(table["a_head (m/s^2)"], expected["a_head"], rtol=1e-8, atol=1e-12)
     np.testing.assert_allclose(table["F_base (N)"], expected["F_base"], rtol=1e-8, atol=1e-9)
 
 
 def test_sample_rate_too_low(tmp_path, capsys):
-    """25 Hz leaves the calibrated body one mode below fs/2: residualising the rest would change the
-    outputs by 5 % in the record's band (0-9.8 Hz), so the rate is refused, naming the rate that would do."""
+    """At 25 Hz residualising the thesis body's modes ringing above 12.5 Hz would change its lower legs by
+    4.5 % in the record's band (0-9.8 Hz), so the rate is refused, naming the rate that would do."""
     slow = write_platform(tmp_path / "slow.csv", fs=25.0, f_hz=2.0)
-    status, stdout, err = run(capsys, slow, "--model", "calibrated")
+    status, stdout, err = run(capsys, slow, "--model", "thesis")
     assert status == 2 and stdout == ""
     line = one_error_line(err, "fs = 25.0: sample rate too low")
-    assert "fs/2 = 12.5 Hz" in line and "resample above 83.72 Hz" in line and "--band" in line
-    status, _, err = run(capsys, slow, "--model", "calibrated", "--band", "20")
+    assert "fs/2 = 12.5 Hz" in line and "resample above 103.9 Hz" in line and "--band" in line
+    status, _, err = run(capsys, slow, "--model", "thesis", "--band", "20")
     assert status == 2 and "--band = 20.0: is above fs/2 = 12.5 Hz" in one_error_line(err, "--band")
 
 

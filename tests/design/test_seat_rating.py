@@ -41,9 +41,11 @@ def test_time_record_and_psd_agree(on_isolator):
 
 
 def test_a_500_hz_record_rates_the_calibrated_body():
-    """At 500 Hz the calibrated body's 601 Hz mode rings above fs/2 and is residualised (a tiny change
-    in the weighted signals, the warning says how little): the SEAT value of the record is that of its PSD weighted by the FOH hold's
+    """At 500 Hz nothing of the calibrated body rings above fs/2 (its modes ring below 16 Hz, so no
+    residualisation): the SEAT value of the record is that of its PSD weighted by the FOH hold's
     power response sinc⁴(f/fs) (which alone moves it by 0.7 % at 500 Hz), within 3e-3 as at 1 kHz."""
+    import warnings
+
     from biodyn_ctrl.dynamics.time_domain.residualisation import ResidualisationWarning
     from biodyn_ctrl.studies.calibration import calibrated_model
 
@@ -51,7 +53,8 @@ def test_a_500_hz_record_rates_the_calibrated_body():
     fs, period = 500.0, 10.0
     record, freqs, levels = _multisine(fs, period)
     for output in ("a_base", "a_head"):
-        with pytest.warns(ResidualisationWarning, match=r"natural frequency 601\.1 Hz"):
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", ResidualisationWarning)
             by_time = seat_value(system, np.tile(record, 2), fs, settle_s=period, output=output)
         by_psd = seat_value(system, psd=(freqs, levels * np.sinc(freqs / fs) ** 4), output=output)
         assert by_time.percent == pytest.approx(by_psd.percent, rel=3e-3), output

@@ -20,14 +20,30 @@ from biodyn_ctrl.dynamics.time_domain.simulation import plan_simulation, simulat
 from biodyn_ctrl.dynamics.time_domain.streaming import simulate_blocks
 from biodyn_ctrl.studies.calibration import calibrated_model
 
-#: Bodies the 500 Hz test runs on: the calibrated one (fastest mode 601 Hz, ζ = 0.47), the thesis's
-#: (a 499.6 Hz mode, ζ = 0.009) and the preset (fastest 193.9 Hz: nothing residualised at 500 Hz).
-BUILDERS = {"calibrated": calibrated_model, "thesis": thesis_model, "standing": standing_model}
+
+def stiff_model():
+    """The standing body stiffened to E = 10.4 MPa with modal damping ζ = 0.474 (the calibration this package
+    shipped before the physical-dashpot one): feet modes at 274 Hz (ringing at 241 Hz) and a 601.1 Hz mode,
+    fast and well damped, the case the residualisation tests below need (the calibrated bodies now ring
+    below 16 Hz and are overdamped above, so at 500 Hz nothing of theirs is residualised)."""
+    return standing_model(elastic_modulus=1.0411282e7, damping="modal", damping_ratio=0.47440867)
+
+
+#: Bodies the 500 Hz test runs on: both calibrated ones (nothing rings above 16 Hz), a stiffened body
+#: (:func:`stiff_model`, fastest mode 601 Hz), the thesis's (a 499.6 Hz mode, ζ = 0.009,
+#: residualised) and the preset (fastest 193.9 Hz: nothing residualised at 500 Hz).
+BUILDERS = {
+    "stiff": stiff_model,
+    "calibrated": calibrated_model,
+    "seated": lambda: calibrated_model(posture="seated"),
+    "thesis": thesis_model,
+    "standing": standing_model,
+}
 #: excitation -> (inputs, outputs, drive amplitude in the input's unit)
 CHANNELS = {"base": (None, ["a_head", "F_base"], 1.0), "force": (["F_feet"], ["a_head", "x_head"], 100.0)}
 DRIVE_HZ = np.array([0.5, 1.3, 2.9, 5.1, 7.7, 11.3, 17.9, 26.3, 38.9, 52.7, 66.1, 80.0])
 OFFSET = 0.3  # a constant part of the drive, in units of the amplitude: the 0 Hz response
-IMAGES = 200  # images each side in the sums of held_response
+IMAGES = 200  # images each side in the sums of held_response, at least; more for systems with faster poles
 
 
 @pytest.fixture(scope="module")
@@ -55,9 +71,12 @@ def held_response(full, simulated, f, fs, hold):
     (``Σ_m`` of each hold is 1 there): the samples differ from this by ``(H_sim − H)(j2πf)`` times the
     hold's weight at ``f``, the residualisation's change alone.
     The ZOH images fall as ``1/m²``: the sum beyond :data:`IMAGES` is added from the first Markov
-    parameter, ``H − D ≈ CB/(jν)``, and ``Σ_m 1/(f + m fs)² = (π/fs)²/sin²(πf/fs)``.
+    parameter, ``H − D ≈ CB/(jν)`` (good once m·fs is far above every pole: the images run to 20 times
+    the fastest, which for the calibrated bodies' real poles at 51 kHz is 2000 images at 500 Hz), and ``Σ_m 1/(f + m fs)² = (π/fs)²/sin²(πf/fs)``.
     """
-    m = np.concatenate([np.arange(-IMAGES, 0), np.arange(1, IMAGES + 1)])
+    fastest = np.abs(np.linalg.eigvals(np.asarray(full.A))).max() / (2 * np.pi)  # Hz
+    images = max(IMAGES, int(np.ceil(20.0 * fastest / fs)))  # the tail starts 20x above the fastest pole
+    m = np.concatenate([np.arange(-images, 0), np.arange(1, images + 1)])
     nu = f[:, None] + m[None, :] * fs
     d = np.asarray(simulated.D)
 
@@ -121,13 +140,15 @@ def test_steady_state_at_500_hz_equals_the_frequency_response(bodies, body, exci
         warnings.simplefilter("always")
         plan = plan_simulation(model, u, fs, excitation, inputs, outputs, hold)
         y = simulate(model, u, fs, excitation, inputs, outputs, hold)
+    full = model.to_statespace(excitation, inputs=inputs, outputs=outputs)
+    poles = np.linalg.eigvals(full.A)  # independently: the modes whose damped frequency is at or above fs/2
+    ringing = poles[(poles.imag > 0) & (poles.imag / (2 * np.pi) >= fs / 2)]
     residualised = plan.residual is not None
-    assert residualised == (body != "standing")  # the preset's neck mode (193.9 Hz) is kept at 500 Hz
+    assert residualised == (ringing.size > 0)
     assert len([w for w in caught if issubclass(w.category, ResidualisationWarning)]) == (2 if residualised else 0)
     if residualised:
         assert plan.residual.error < 1e-9
-        assert plan.residual.natural_hz == pytest.approx([601.1 if body == "calibrated" else 499.6], abs=0.05)
-    full = model.to_statespace(excitation, inputs=inputs, outputs=outputs)
+        assert np.sort(plan.residual.natural_hz) == pytest.approx(np.sort(np.abs(ringing)) / (2 * np.pi), rel=1e-6)
     expected = held_response(full, plan.residual.system if residualised else full, DRIVE_HZ, fs, hold)[:, :, 0]
     static = statespace_response(full, [0.0]).response[0, :, 0]
     for j, name in enumerate(outputs):
@@ -159,10 +180,10 @@ def _fast_change(full, fs, f_hz):
 
 
 def test_the_change_at_300_hz_is_the_fast_modes_and_stays_within_its_bound(bodies):
-    """At 300 Hz the calibrated body's feet modes (274 Hz, ringing at 241 Hz, ζ = 0.47) go too: the
+    """At 300 Hz the stiffened body's feet modes (274 Hz, ringing at 241 Hz, ζ = 0.47) go too: the
     simulated steady state moves from H(jω) by exactly −E(jω) of the fast modes (computed here from the
     eigenvectors, independently), E is within its bound, and the reported change is its largest value."""
-    fs, model = 300.0, bodies["calibrated"]
+    fs, model = 300.0, bodies["stiff"]
     outputs = ["a_head", "F_base"]
     t, u, phases = _drive(fs, 40.0, 1.0, seed=2)
     with pytest.warns(ResidualisationWarning, match=r"3 modes .*natural frequencies 274, 274, 601\.1 Hz"):
@@ -191,7 +212,7 @@ def test_the_change_at_300_hz_is_the_fast_modes_and_stays_within_its_bound(bodie
 
 @pytest.mark.parametrize("body", list(BUILDERS))
 def test_the_static_response_is_exact_at_any_accepted_rate(bodies, body):
-    """At 100 Hz most modes are residualised, yet a body started in its static equilibrium under a
+    """At 100 Hz most modes are residualised (all but the calibrated bodies'), yet a body started in its static equilibrium under a
     constant platform acceleration stays there -- F_base = total mass x a0, a_head = a0 from the first
     sample on -- and one under a constant foot force keeps its static deflection: the fast modes' static
     part is in the direct term, the kept modes' in the projected initial state."""
@@ -200,10 +221,15 @@ def test_the_static_response_is_exact_at_any_accepted_rate(bodies, body):
     x_static = np.linalg.solve(model.K, model.force_vector("F_feet") * force)
     resting = {f"z_{dof}": z_static[i] for i, dof in enumerate(model.dofs)}
     pushed = {f"x_{dof}": x_static[i] for i, dof in enumerate(model.dofs)}
-    with pytest.warns(ResidualisationWarning):
+    poles = np.linalg.eigvals(model.to_statespace("base").A)
+    ringing = int(np.count_nonzero(poles.imag / (2 * np.pi) >= fs / 2))  # modes ringing at or above fs/2
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
         base = simulate(model, np.full(500, a0), fs, outputs=["a_head", "F_base"], band_hz=10.0, x0=resting)
         held = simulate(model, np.full(500, force), fs, "force", ["F_feet"], ["x_head"], band_hz=10.0, x0=pushed)
-    assert len(base.attrs["residualised_hz"]) >= 3
+    assert len(base.attrs.get("residualised_hz", [])) == ringing
+    assert len([w for w in caught if issubclass(w.category, ResidualisationWarning)]) == (2 if ringing else 0)
+    assert ringing >= 3 or body in ("calibrated", "seated")  # the calibrated bodies ring below 16 Hz
     np.testing.assert_allclose(base["F_base"], model.masses.sum() * a0, rtol=1e-9)
     np.testing.assert_allclose(base["a_head"], a0, rtol=1e-9)
     np.testing.assert_allclose(held["x_head"], x_static[model.index("head")], rtol=1e-9)
@@ -212,7 +238,7 @@ def test_the_static_response_is_exact_at_any_accepted_rate(bodies, body):
 def test_a_free_vibration_keeps_the_kept_modes_exactly(bodies):
     """From an initial displacement the kept modes evolve exactly; the residualised 601 Hz mode (decay
     e^-1790 t) is gone after 10 samples, after which the samples are the full system's C e^{At} x0."""
-    model, fs = bodies["calibrated"], 500.0
+    model, fs = bodies["stiff"], 500.0
     full = model.to_statespace("base", outputs=["a_head", "z_head"])
     with pytest.warns(ResidualisationWarning):
         free = simulate(model, np.zeros(200), fs, outputs=["a_head", "z_head"], x0={"z_head": 1e-3})
@@ -225,7 +251,7 @@ def test_a_free_vibration_keeps_the_kept_modes_exactly(bodies):
 
 
 def test_streaming_gives_one_pass_and_warns_once(bodies):
-    model, fs = bodies["calibrated"], 500.0
+    model, fs = bodies["stiff"], 500.0
     u = np.sin(2 * np.pi * 7.0 * np.arange(5000) / fs)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -238,7 +264,7 @@ def test_streaming_gives_one_pass_and_warns_once(bodies):
 
 # ---------------------------------------------------------------- the rate rule and bad input
 def test_minimum_sample_rate_with_a_band_is_where_refusal_starts(bodies):
-    model = bodies["calibrated"]
+    model = bodies["stiff"]
     exact = minimum_sample_rate(model)  # nothing residualised above: twice 601.1 Hz x sqrt(1 - 0.474^2)
     assert exact == pytest.approx(2 * 601.12 * np.sqrt(1 - 0.4739**2), rel=1e-3)
     needed = minimum_sample_rate(model, band_hz=80.0)  # the feet modes ring at 241 Hz and move the feet
@@ -260,7 +286,7 @@ def test_a_rate_too_low_is_refused_before_any_work(bodies):
         yield
 
     with pytest.raises(BiodynError, match=r"fs = 25.0: sample rate too low .* fs/2 = 12.5 Hz") as refused:
-        simulate_blocks(bodies["calibrated"], never(), 25.0)
+        simulate_blocks(bodies["stiff"], never(), 25.0)
     assert "resample above 83.72 Hz" in str(refused.value) and "band_hz" in str(refused.value)
 
 
