@@ -6,6 +6,9 @@ Modules::
     result        FrequencyResponse: complex amplitudes with units, tables, .plot(), .to_control()
     grids         frequency_grid: the one grid builder (linear steps that fit, log points, resolved peaks)
     solve         the batched solve of state-space responses that keeps its digits
+    refinement    the default route: modal form certified or refined to every value's 1e-8, solve as fallback
+    realisation   the exactly rescaled realisation it works on: velocity pairs, outputs by structure
+    modal_certificate  its modal start, the bound on the start's error, one single-precision correction
     pole_residue  the modal route: poles, refined residues, one matrix product
     biodynamic    apparent mass, transmissibility, impedance, absorbed power (absolute coordinates)
     channels      single channels as transfer functions: zeros, poles, gain, coefficients

@@ -27,7 +27,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from biodyn_ctrl.dynamics.frequency_domain.responses import refuse_on_poles
+from biodyn_ctrl.dynamics.frequency_domain.refinement import refined_response
+from biodyn_ctrl.dynamics.frequency_domain.responses import POINTWISE_RTOL
 from biodyn_ctrl.dynamics.frequency_domain.result import FrequencyResponse
 from biodyn_ctrl.dynamics.systems import to_statespace
 from biodyn_ctrl.errors import BiodynError, did_you_mean
@@ -40,6 +41,7 @@ __all__ = [
     "segment_of",
     "driving_point_impedance",
     "absorbed_power",
+    "base_drive",
 ]
 
 #: The unit of each named response, in words users know.
@@ -53,33 +55,65 @@ QUANTITY_UNITS = {
 
 
 #: The route of :func:`_base_response`, as :attr:`FrequencyResponse.method` reports it.
-ABSOLUTE_SOLVE = "direct solve (absolute coordinates)"
+ABSOLUTE_ROUTE = "absolute coordinates (modal, certified or refined; solved where refinement cannot converge)"
+
+
+def base_drive(model) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+    """The absolute-coordinate first-order form of ``(K − ω²M + jωC) x = (k_g + jω c_g) x_base``.
+
+    Parameters
+    ----------
+    model : LumpedModel
+        A model with springs or dampers to ``"ground"``.
+
+    Returns
+    -------
+    tuple
+        ``(A, B0, B1)``: states ``(x, v)``, ``A = [[0, I], [−M⁻¹K, −M⁻¹C]]`` (1/s),
+        ``B(s) = B0 + s B1 = [0; M⁻¹k_g] + s [0; M⁻¹c_g]`` per unit ``x_base``, so that
+        ``x/x_base = a/a_base``; ``B1`` is ``None`` without dampers to the ground.
+
+    Examples
+    --------
+    >>> from biodyn_ctrl import LumpedModel
+    >>> osc = LumpedModel({"m": 2.0}, [("m", "ground", 800.0)], [("m", "ground", 4.0)])
+    >>> A, B0, B1 = base_drive(osc)
+    >>> A.tolist(), B0.ravel().tolist(), B1.ravel().tolist()
+    ([[0.0, 1.0], [-400.0, -2.0]], [0.0, 400.0], [0.0, 2.0])
+    """
+    n = model.n
+    minv = 1.0 / np.diag(model.M)
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-minv[:, None] * model.K, -minv[:, None] * model.C]])
+    B0 = np.concatenate([np.zeros(n), minv * model.ground_stiffness()])[:, None]
+    c_g = model.ground_damping()
+    B1 = np.concatenate([np.zeros(n), minv * c_g])[:, None] if np.any(c_g) else None
+    return A, B0, B1
 
 
 def _base_response(model, freqs_hz, outputs: list[str]) -> FrequencyResponse:
-    """Absolute accelerations and platform force per unit ``a_base``, pointwise accurate.
+    """Absolute accelerations and platform force per unit ``a_base``, every value to 1e-8 of itself.
 
     The state space works in coordinates relative to the platform, where far above the
     modes ``a = z'' + a_base`` is the difference of two nearly equal numbers: its values
     there are right only to about ``1e-16`` of the peak. In absolute coordinates
-    ``(K − ω²M + jωC) x = (k_g + jωc_g) x_base`` has no such cancellation, and
-    ``a/a_base = x/x_base``; one batched LU solve over all frequencies keeps every value
-    to about ``1e-12`` relative, however far down (the head's ``1e-26`` at 1 kHz).
+    ``(K − ω²M + jωC) x = (k_g + jωc_g) x_base`` (:func:`base_drive`) has no such cancellation, and
+    ``a/a_base = x/x_base``; the default route
+    (:func:`~biodyn_ctrl.dynamics.frequency_domain.refinement.refined_response`: the modal form,
+    certified or refined with the second-order residual, solved where refinement cannot converge)
+    keeps every value to :data:`POINTWISE_RTOL` of itself, however far down (the head's ``1e-26`` at 1 kHz).
     ``F_base = m_0 a_base + Σ m_i a_i``. Frequencies on an undamped pole are refused as
-    by the state space (:func:`~biodyn_ctrl.dynamics.frequency_domain.responses.refuse_on_poles`).
+    by the state space (:func:`~biodyn_ctrl.dynamics.frequency_domain.refinement.refuse_on_poles`).
     """
     system = to_statespace(model, "base", outputs=outputs)  # validates the model and names
     freqs = frequencies_hz("freqs_hz", freqs_hz)
-    omega = 2 * np.pi * freqs
-    refuse_on_poles(np.asarray(system.A, dtype=float), omega)
-    w = omega[:, None, None]
-    pencil = model.K[None] - w**2 * model.M[None] + 1j * w * model.C[None]
-    drive = model.ground_stiffness()[None, :] + 1j * omega[:, None] * model.ground_damping()[None, :]
-    motion = np.linalg.solve(pencil, drive[..., None])[..., 0]  # x / x_base = a / a_base, (nf, n)
-    rows = np.array([model.masses if name == "F_base" else np.eye(model.n)[model.index(name[2:])] for name in outputs])
+    A, B0, B1 = base_drive(model)
+    n = model.n
+    rows = np.array([model.masses if name == "F_base" else np.eye(n)[model.index(name[2:])] for name in outputs])
+    rows = np.hstack([rows, np.zeros((len(outputs), n))])
     offset = np.array([getattr(model, "base_mass", 0.0) if name == "F_base" else 0.0 for name in outputs])
-    response = (motion @ rows.T + offset)[:, :, None]
-    return FrequencyResponse(freqs, response, tuple(system.output_labels), ("a_base",), None, ABSOLUTE_SOLVE)
+    y, _ = refined_response(A, B0, B1, rows, offset[:, None], None, 2 * np.pi * freqs, rtol=POINTWISE_RTOL)
+    response = np.transpose(y, (2, 0, 1))
+    return FrequencyResponse(freqs, response, tuple(system.output_labels), ("a_base",), None, ABSOLUTE_ROUTE)
 
 
 def apparent_mass(model, freqs_hz, *, normalized: bool = False) -> FrequencyResponse:

@@ -38,8 +38,12 @@ State space
       backward stable for any ``A``, including the defective double pole at 0 of a
       rigid-body mode.
 
-    ``algorithm="auto"`` (the default) takes the modal route wherever its check passes and
-    the solve elsewhere; ``algorithm="matrix-inverse"`` takes the thesis's method above. python-control itself uses a Hessenberg reduction (SLICOT TB05AD);
+    ``algorithm="auto"`` (the default) starts from the modal form and proves, frequency by
+    frequency, that every value is within ``POINTWISE_RTOL`` (1e-8) of itself, corrects it by
+    iterative refinement on the second-order system where the proof fails, and solves only where
+    refinement cannot converge (:mod:`~biodyn_ctrl.dynamics.frequency_domain.refinement`): near the
+    modal route's speed with the solve's accuracy. ``algorithm="matrix-inverse"`` takes the
+    thesis's method above. python-control itself uses a Hessenberg reduction (SLICOT TB05AD);
     ``benchmarks/bench_frequency.py`` compares the speed and the accuracy of all of them.
 
 Phase convention: the phase is ``angle(X)`` in degrees, so an input ``F sin ωt``
@@ -51,11 +55,11 @@ No Python loop runs over frequencies.
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg
 
 from biodyn_ctrl.body.elements import check_model, is_model
 from biodyn_ctrl.dynamics.excitation import infer_excitation
 from biodyn_ctrl.dynamics.frequency_domain.pole_residue import MAX_CONDITION, MODAL_RTOL, pole_residue_form
+from biodyn_ctrl.dynamics.frequency_domain.refinement import refined_response, refuse_on_poles
 from biodyn_ctrl.dynamics.frequency_domain.result import FrequencyResponse
 from biodyn_ctrl.dynamics.frequency_domain.solve import ss_response
 from biodyn_ctrl.dynamics.systems import as_system, select_names, system_name, to_statespace
@@ -96,45 +100,6 @@ def _amplitudes(amplitude, n_inputs: int) -> np.ndarray | None:
 
 def _names(field: str, wanted, available: list[str], default: list[str]) -> list[str]:
     return select_names(field, wanted, available, default=default, valid="the matrix-inverse method accepts")
-
-
-#: Distance ``|jω − λ|``, relative to ``|λ|``, below which a frequency lies on an undamped pole.
-ON_POLE_RTOL = 1e-9
-
-
-def refuse_on_poles(a_matrix: np.ndarray, omega: np.ndarray) -> None:
-    """Refuse frequencies on an undamped pole, where the steady response is infinite.
-
-    Each test is relative to what it tests: ω > 0 lies on a pole λ when ``|jω − λ| ≤
-    ON_POLE_RTOL·|λ|`` (a well-damped slow pole is far from 0 Hz in its own terms); 0 Hz
-    lies on a pole when ``A`` itself is singular -- its smallest singular value, after
-    balancing, is at the round-off of its largest (a rigid-body mode), however slow its
-    non-zero poles are.
-    """
-    if a_matrix.size == 0:
-        return
-    positive = omega[omega > 0]
-    bad = None
-    if positive.size:
-        poles = np.linalg.eigvals(a_matrix)
-        poles = poles[(poles.imag > 0) & (np.abs(poles.real) <= ON_POLE_RTOL * np.abs(poles))]  # undamped ones
-        if poles.size:
-            near = np.abs(1j * positive[:, None] - poles[None, :]) <= ON_POLE_RTOL * np.abs(poles)[None, :]
-            hits = np.flatnonzero(near.any(axis=1))
-            if hits.size:
-                bad = float(positive[hits[0]])
-    if bad is None and np.any(omega == 0):
-        balanced = scipy.linalg.matrix_balance(a_matrix, permute=False)[0]
-        singular = np.linalg.svd(balanced, compute_uv=False)
-        if singular[-1] <= 1e2 * a_matrix.shape[0] * np.finfo(float).eps * singular[0]:
-            bad = 0.0
-    if bad is not None:
-        raise BiodynError(
-            "freqs_hz",
-            bad / (2 * np.pi),
-            "lies on an undamped pole of the system (e.g. a rigid-body mode at 0 Hz), where the steady-state "
-            "response is infinite; leave this frequency out",
-        )
 
 
 def _scaled(response: np.ndarray, amplitudes: np.ndarray | None) -> np.ndarray:
@@ -227,8 +192,8 @@ def matrix_inverse_response(
     return FrequencyResponse(freqs, scaled, tuple(outputs), tuple(inputs), amplitudes, method, name=system_name(model))
 
 
-#: Largest rounding-error bound of a modal value, relative to the value, that ``algorithm="auto"``
-#: accepts; a frequency with a larger one is computed by the solve.
+#: Every value of ``algorithm="auto"`` is within this fraction of itself
+#: (:mod:`~biodyn_ctrl.dynamics.frequency_domain.refinement`); the solve covers what refinement cannot.
 POINTWISE_RTOL = 1e-8
 
 
@@ -280,21 +245,17 @@ def _statespace_route(system, freqs_hz, amplitude, algorithm: str) -> FrequencyR
     omega = 2 * np.pi * freqs
     a_matrix = np.asarray(system.A, dtype=float)
     method = "state-space"
-    if a_matrix.size:
+    if a_matrix.size and algorithm == "auto":
+        b, c, d = (np.asarray(m, dtype=float) for m in (system.B, system.C, system.D))
+        y, info = refined_response(a_matrix, b, None, c, d, None, omega, rtol=POINTWISE_RTOL)
+        response, method = np.transpose(y, (2, 0, 1)), f"state-space ({info.summary()})"
+    elif a_matrix.size:
         refuse_on_poles(a_matrix, omega)
         response = None
-        if algorithm != "solve":
+        if algorithm == "modal":
             form = pole_residue_form(system)
             error = form.check(omega) if form.condition <= MAX_CONDITION else float("inf")
-            if error <= MODAL_RTOL:
-                response, method = form.evaluate(omega), "state-space (modal)"
-                if algorithm == "auto":  # no value whose modal sum cancels below POINTWISE_RTOL
-                    loose = np.any(form.error_bound(omega) > POINTWISE_RTOL * np.abs(response), axis=(1, 2))
-                    if loose.any():
-                        response = np.array(response)
-                        response[loose] = np.moveaxis(ss_response(system, omega[loose]), -1, 0)
-                        method = "state-space (modal; solve where the modal sum cancels)"
-            elif algorithm == "modal":
+            if error > MODAL_RTOL:
                 raise BiodynError(
                     "algorithm",
                     "modal",
@@ -302,6 +263,7 @@ def _statespace_route(system, freqs_hz, amplitude, algorithm: str) -> FrequencyR
                     f"condition {form.condition:.3g}, error {error:.3g} at the natural frequencies; a rigid-body mode "
                     "or a critically damped pair makes the state matrix defective); use algorithm='solve' or 'auto'",
                 )
+            response, method = form.evaluate(omega), "state-space (modal)"
         if response is None:
             # one batched LU solve on the time-scaled, balanced realisation (keeps its digits
             # across long chains at high frequency; see biodyn_ctrl.dynamics.frequency_domain.solve)
@@ -355,10 +317,10 @@ def frequency_response(
         frequencies and channels, accurate to about 1e-8 of each channel's largest value;
         refused where its check at the natural frequencies fails, e.g. for a rigid-body
         mode); ``"solve"``: the batched LU solve (robust, every value to about 1e-12 of
-        itself); ``"auto"`` (default): the modal form where its check passes, with every
-        value whose rounding-error bound (:meth:`~.pole_residue.PoleResidue.error_bound`)
-        exceeds :data:`POINTWISE_RTOL` of the value computed again by the solve, else the
-        solve; ``"matrix-inverse"``: the thesis's method (eqs. 6.2–6.4,
+        itself); ``"auto"`` (default): the modal form, certified or refined so that every
+        value is within :data:`POINTWISE_RTOL` of itself, and solved only at the frequencies
+        where refinement cannot converge or where the modal form is impossible
+        (:mod:`~biodyn_ctrl.dynamics.frequency_domain.refinement`); ``"matrix-inverse"``: the thesis's method (eqs. 6.2–6.4,
         :func:`matrix_inverse_response`), force inputs of a model only. ``"eig"`` is accepted
         as the former name of ``"modal"``.
 

@@ -7,7 +7,7 @@ import pytest
 
 from biodyn_ctrl import BiodynError, LumpedModel, standing_model, thesis_model
 from biodyn_ctrl.dynamics.frequency_domain.biodynamic import (
-    ABSOLUTE_SOLVE,
+    ABSOLUTE_ROUTE,
     absorbed_power,
     apparent_mass,
     driving_point_impedance,
@@ -63,7 +63,7 @@ def test_apparent_mass_and_transmissibility_against_a_direct_solve(damped_body, 
     # pointwise, however far down: the head's 3.9e-8 at 80 Hz is seven decades below its peak
     np.testing.assert_allclose(got_head[1:], head, rtol=1e-11)
     np.testing.assert_allclose(got_mass[1:], mass, rtol=1e-11)
-    assert transmissibility(damped_body, F).method == ABSOLUTE_SOLVE
+    assert transmissibility(damped_body, F).method == ABSOLUTE_ROUTE
     # the state space (relative coordinates) agrees normwise: a second route
     system = to_statespace(damped_body, "base", outputs=["a_head", "F_base"])
     routes = statespace_response(system, F)
@@ -80,7 +80,7 @@ def test_transmissibility_far_above_the_modes_is_data_not_round_off(platform_tra
     got = transmissibility(body, f, to=list(body.dofs))
     values = np.column_stack([got.complex(f"a_{d}") for d in body.dofs])
     assert np.abs(exact[-1, body.index("head")]) < 1e-24  # genuinely that small
-    np.testing.assert_allclose(values, exact, rtol=1e-11)
+    np.testing.assert_allclose(values, exact, rtol=1e-8)  # the default route's promise: each value to 1e-8 of itself
     relative = statespace_response(to_statespace(body, "base", outputs=["a_head"]), f).complex("a_head")
     error = np.abs(relative - exact[:, body.index("head")]) / np.abs(exact[:, body.index("head")])
     assert error[-20:].min() > 0.5  # why the biodynamic functions do not use them

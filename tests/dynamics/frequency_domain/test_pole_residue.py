@@ -133,9 +133,9 @@ def test_critically_damped_pair_falls_back_to_the_solve():
     critical = LumpedModel({"m": m}, [("m", "ground", k)], [("m", "ground", 2 * np.sqrt(k * m))])
     system = to_statespace(critical, "force", outputs=["x_m"])
     assert modal_basis(np.asarray(system.A)).condition > 1e6  # a (numerically) defective double pole
-    f = np.array([0.0, 1.0, 3.18, 10.0])
+    f = np.concatenate([[0.0, 1.0, 3.18, 10.0], np.linspace(0.5, 20.0, 40)])  # enough for the modal form
     response = statespace_response(system, f)
-    assert response.method == "state-space"
+    assert response.method.startswith("state-space (solve: eigenvalue condition")
     w = 2 * np.pi * f
     expected = 1.0 / (k - m * w**2 + 2j * w * np.sqrt(k * m))
     np.testing.assert_allclose(response.complex("x_m"), expected, rtol=1e-12)

@@ -222,7 +222,8 @@ def test_modal_algorithm_refuses_defective_state_matrix():
     free = LumpedModel({"a": 1.0, "b": 1.0}, [("a", "b", 100.0)])  # double pole at 0
     with pytest.raises(BiodynError, match="defective"):
         statespace_response(to_statespace(free, "force"), [1.0], algorithm="modal")
-    assert statespace_response(to_statespace(free, "force"), [1.0]).method == "state-space"  # auto falls back
+    auto = statespace_response(to_statespace(free, "force"), np.linspace(0.5, 5.0, 40))
+    assert auto.method.startswith("state-space (solve: eigenvalue condition")  # auto falls back
     with pytest.raises(BiodynError, match="algorithm = 'lu'"):
         statespace_response(to_statespace(free, "force"), [1.0], algorithm="lu")
 

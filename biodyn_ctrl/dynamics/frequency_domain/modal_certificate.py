@@ -1,0 +1,416 @@
+"""The modal start of the refined frequency route and its a-posteriori certificate (issue 19).
+
+On the realisation of :mod:`~biodyn_ctrl.dynamics.frequency_domain.realisation` (``As = VΛY``, left
+and right eigenvectors from :func:`~biodyn_ctrl.dynamics.eigenbasis.modal_basis`):
+
+* :class:`ModalInverse` -- ``M̃ = V (jν − Λ)⁻¹ Y`` in real form, the contraction bound
+  ``ρ(ν) ≥ ‖I − M̃ (jνI − As)‖∞`` (from ``G = VY − I`` and the left eigen-residual
+  ``F_L = ΛY − Y As``, each with its own rounding bound) and a bound on ``‖M̃‖∞``;
+* :class:`ModalStart` -- the start ``z0 = V D(ν) Y B`` as one pole-residue GEMM, the bound on its
+  error from the *exact* residual ``R = B − (jν − As) z0 = (B − V h) + Σ_t F_t h_t f_t(ν)`` (the
+  eigen-residual ``F = As V − V Λ`` and ``B − V h`` computed once in double-double, Dekker products
+  and pairwise sums), and one correction ``dz = M̃ R`` in single precision with the bound on its
+  rounding.
+
+``docs/theory.md`` (frequency routes) gives the derivation; the bounds are upper bounds of sums of
+non-negative terms, so single precision with rows scaled by powers of two and an inflation factor
+keeps them upper bounds.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from biodyn_ctrl.dynamics.frequency_domain.realisation import EPS, Realisation
+
+__all__ = ["ModalInverse", "ModalStart", "dd_matmul", "two_prod"]
+
+# double-double products (once per system, O(n³)): the eigen-residual to full relative accuracy
+
+_SPLIT = 134217729.0  # 2^27 + 1 (Veltkamp)
+
+
+def two_sum(a, b):
+    s = a + b
+    bb = s - a
+    return s, (a - (s - bb)) + (b - bb)
+
+
+def two_prod(a, b):
+    """``a b = p + e`` exactly (Dekker)."""
+    p = a * b
+    c = _SPLIT * a
+    ah = c - (c - a)
+    al = a - ah
+    c = _SPLIT * b
+    bh = c - (c - b)
+    bl = b - bh
+    return p, ((ah * bh - p) + ah * bl + al * bh) + al * bl
+
+
+def dd_add(ah, al, bh, bl):
+    s, e = two_sum(ah, bh)
+    e = e + (al + bl)
+    t = s + e
+    return t, e - (t - s)
+
+
+def dd_matmul(a: np.ndarray, b: np.ndarray):
+    """``a @ b`` of double matrices in double-double, ``(hi, lo)``: exact products, pairwise dd sums."""
+    hi, lo = two_prod(a[:, :, None], b[None, :, :])  # (i, k, j), exact
+    while hi.shape[1] > 1:
+        if hi.shape[1] % 2:
+            hi = np.concatenate([hi, np.zeros_like(hi[:, :1])], axis=1)
+            lo = np.concatenate([lo, np.zeros_like(lo[:, :1])], axis=1)
+        hi, lo = dd_add(hi[:, 0::2], lo[:, 0::2], hi[:, 1::2], lo[:, 1::2])
+    return hi[:, 0], lo[:, 0]
+
+
+def dd_sub(x, y):
+    return dd_add(x[0], x[1], -y[0], -y[1])
+
+
+# the modal inverse
+
+
+class ModalInverse:
+    """``M̃ = T (jν − Λ)⁻¹ Y`` in real form; ``ρ(ν) ≥ ‖I − M̃ (jνI − As)‖∞`` and ``‖M̃‖∞`` bounds.
+
+    With ``F = Λ Y − Y As`` (left eigen-residual) and ``G = V Y − I`` as computed::
+
+        M̃ P − I = V D Y (jν − As) − I = G + V D F,      D = (jν − Λ)⁻¹,
+
+    so ``‖I − M̃P‖∞ ≤ ‖G‖∞ + max_i Σ_k |V_ik| |D_k| Σ_j |F_kj|``, with ``|G|``, ``|F|`` each
+    their computed value plus the rounding bound of computing it.
+    """
+
+    def __init__(self, As: np.ndarray, basis, U: np.ndarray, E: np.ndarray):
+        n = As.shape[0]
+        pairs = basis.paired
+        self.lam_p, self.lam_r = basis.poles[pairs], basis.poles[~pairs].real
+        vp, vr = basis.right[:, pairs], basis.right[:, ~pairs].real
+        yp, yr = basis.left[pairs], basis.left[~pairs].real
+        self.rp, self.rr = int(pairs.sum()), int((~pairs).sum())
+        T = np.hstack([vp.real, vp.imag, vr])
+        W = np.vstack([yp.real, yp.imag, yr])
+        self.T, self.T_U, self.W_E, self.W = T, T[U], W[:, E], W
+        self.vp, self.vr, self.yp, self.yr = vp, vr, yp, yr
+        self.T32, self.U = T.astype(np.float32), U
+        self.abs_T = np.abs(T)
+        # ‖I − M̃P‖∞ (all rows: it bounds the error of the full state)
+        v_all = np.hstack([vp, vp.conj(), vr])
+        y_all = np.vstack([yp, yp.conj(), yr])
+        lam_all = np.concatenate([self.lam_p, self.lam_p.conj(), self.lam_r])
+        gamma = (n + 2) * EPS / (1 - (n + 2) * EPS)
+        g = np.abs(v_all @ y_all - np.eye(n)) + gamma * (np.abs(v_all) @ np.abs(y_all))
+        f = np.abs(lam_all[:, None] * y_all - y_all @ As) + gamma * (
+            np.abs(lam_all)[:, None] * np.abs(y_all) + np.abs(y_all) @ np.abs(As)
+        )
+        self.g_norm = float(g.sum(axis=1).max())
+        vf = np.abs(v_all) * f.sum(axis=1)[None, :]  # |V_ik| Σ_j |F_kj|
+        rp = self.rp
+        # for ν ≥ 0, |jν − λ̄| ≥ |jν − λ| (Im λ > 0): a conjugate's term is bounded with its partner's
+        self.vf = np.hstack([vf[:, :rp] + vf[:, rp : 2 * rp], vf[:, 2 * rp :]])
+        self.lam_all = lam_all
+        self.lam_half = np.concatenate([self.lam_p, self.lam_r.astype(complex)])
+        # ‖M̃‖∞ ≤ max_i Σ_k |T_ik| |D_k| ‖W_k,E‖₁ in the real form (a pair block: |S| + |Q|)
+        wrow = np.abs(self.W_E).sum(axis=1)
+        rp = self.rp
+        self.h_pair = np.maximum(wrow[:rp], wrow[rp : 2 * rp])
+        self.h_real = wrow[2 * rp :]
+        self.t_pair = np.abs(self.T_U[:, :rp]) + np.abs(self.T_U[:, rp : 2 * rp])
+        self.t_real = np.abs(self.T_U[:, 2 * rp :])
+
+    def distances(self, nu: np.ndarray) -> np.ndarray:
+        """``|f_l(ν)| = 1/|jν − λ_l|`` for the eigenvalues with ``Im λ ≥ 0`` (``(rp + rr, F)``; each bounds its
+        conjugate's for ν ≥ 0), in real arithmetic."""
+        lr, li = self.lam_half.real[:, None], self.lam_half.imag[:, None]
+        d = nu[None, :] - li
+        d *= d
+        d += lr * lr
+        np.sqrt(d, out=d)
+        return np.divide(1.0, d, out=d)
+
+    def rho(self, nu: np.ndarray, dist: np.ndarray | None = None) -> np.ndarray:
+        if dist is None:
+            dist = self.distances(nu)
+        return self.g_norm + (self.vf @ dist).max(axis=0)
+
+    def factors(self, nu: np.ndarray) -> np.ndarray:
+        """``[S; Q; R]`` (``(n, F)``): a pair's ``S = f + f̄'``, ``Q = i(f − f')``, a real pole's ``1/(jν − λ)``.
+
+        ``det = (jν − λ)(jν − λ̄) = (a + i b1)(a + i b2)``, ``a = −σ``, ``b1,2 = ν ∓ ω``: each factor
+        to one rounding, so ``det`` and the factors are accurate to a few ε (complex-normwise).
+        """
+        rp, rr = self.rp, self.rr
+        out = np.empty((2 * rp + rr, nu.size), complex)
+        lam = self.lam_p[:, None]
+        s = (1j * nu)[None, :]
+        det = s - lam
+        det *= s - lam.conj()  # (a + i b1)(a + i b2): each factor to one rounding
+        np.divide(1.0, det, out=out[rp : 2 * rp])  # 1/det
+        np.multiply(out[rp : 2 * rp], 2.0 * (s - lam.real), out=out[:rp])  # S = 2 (jν − σ)/det
+        out[rp : 2 * rp] *= -2.0 * lam.imag  # Q = −2ω/det
+        if rr:
+            np.divide(1.0, s - self.lam_r[:, None], out=out[2 * rp :])
+        return out
+
+    def inverse_norm(self, fac: np.ndarray) -> np.ndarray:
+        """Bound on ``‖M̃‖∞`` per frequency."""
+        rp = self.rp
+        total = self.t_pair @ ((np.abs(fac[:rp]) + np.abs(fac[rp : 2 * rp])) * self.h_pair[:, None])
+        if self.rr:
+            total += self.t_real @ (np.abs(fac[2 * rp :]) * self.h_real[:, None])
+        return total.max(axis=0)
+
+
+class ModalStart:
+    """The modal start, its a-posteriori certificate, and a single-precision correction.
+
+    Start: ``z0 = V D(ν) Y B(ν)``, ``D = (jν − Λ)⁻¹`` over every eigenvalue (conjugates included),
+    evaluated as one pole-residue product (a real GEMM of fixed residues with the factors
+    ``S = f + f̄, Q = i(f − f̄)`` of each pair, ``1/(jν − λ)`` of each real pole, and their ``s``
+    multiples when ``B1`` is given).
+
+    Residual, exactly. With ``F = As V − V Λ`` (the eigen-residual) the identity
+    ``(jνI − As) V = V (jν − Λ) − F`` gives, for ``h = Y B0`` (``h1 = Y B1``) taken as exact numbers::
+
+        R(ν) = B(ν) − (jνI − As) z0 = g0 + s g1 + Σ_t F_t h_t f_t(ν) + s Σ_t F_t h1_t f_t(ν),
+
+    ``g = B − V h``. ``F`` and ``g`` are computed once in double-double (O(n³)), so ``R`` is known
+    to full relative accuracy as a pole-residue sum of tiny residues ``c_t = F_t h_t``.
+
+    Certificate. The start's error is ``e0 = −P⁻¹R``, ``|e0| ≤ |M̃R| + ρ/(1−ρ) ‖M̃R‖∞`` with
+    ``M̃ = V D Y``; and ``|M̃R|_i ≤ Σ_k |V_ik||f_k| (|Y_k g0| + Σ_t |Y_k c_t| |f_t| + …)``. Each
+    product ``|f_k||f_t|`` is bounded by single-pole terms -- ``(|f_k| + |f_t|)/|λ_k − λ_t|``
+    (partial fractions) for well separated poles, ``(|f_k|² + |f_t|²)/2`` otherwise -- so the
+    whole bound is one real GEMM of fixed coefficients with ``[|f_l|, |f_l|², 1]``. Added: the
+    rounding of the start's own sum, ``γ |res| |factors|`` (folded into the same GEMM).
+    """
+
+    def __init__(self, real: Realisation, modal: ModalInverse):
+        n = real.As.shape[0]
+        m = real.B0.shape[1]
+        self.real, self.modal, self.m, self.n = real, modal, m, n
+        rp, rr = modal.rp, modal.rr
+        As = real.As
+        vp, vr = modal.vp, modal.vr
+        lam_p = modal.lam_p
+        V = np.hstack([vp, vp.conj(), vr.astype(complex)])
+        Y = np.vstack([modal.yp, modal.yp.conj(), modal.yr.astype(complex)])
+        lam = np.concatenate([lam_p, lam_p.conj(), modal.lam_r.astype(complex)])
+        self.lam_all = lam
+        # F = As V − V Λ in double-double, rounded (the Im λ ≥ 0 columns; the conjugates follow)
+        prod = dd_matmul(As, np.hstack([vp.real, vp.imag, vr]))
+        a_re = (prod[0][:, :rp], prod[1][:, :rp])
+        a_im = (prod[0][:, rp : 2 * rp], prod[1][:, rp : 2 * rp])
+        vl_re = dd_sub(two_prod(vp.real, lam_p.real[None, :]), two_prod(vp.imag, lam_p.imag[None, :]))
+        vl_im = dd_add(*two_prod(vp.real, lam_p.imag[None, :]), *two_prod(vp.imag, lam_p.real[None, :]))
+        f_re, f_im = dd_sub(a_re, vl_re), dd_sub(a_im, vl_im)
+        fp = (f_re[0] + f_re[1]) + 1j * (f_im[0] + f_im[1])
+        fr = np.zeros((n, rr))
+        if rr:
+            fr_dd = dd_sub((prod[0][:, 2 * rp :], prod[1][:, 2 * rp :]), two_prod(vr, modal.lam_r[None, :]))
+            fr = fr_dd[0] + fr_dd[1]
+        F = np.hstack([fp, fp.conj(), fr.astype(complex)])
+        sources = [real.B0] + ([] if real.B1 is None else [real.B1])
+        self.two = len(sources) == 2
+        start_res, resid_res, consts, cs, gs = [], [], [], [], []
+        for b in sources:
+            hp = modal.yp @ b  # Y B for the members Im λ > 0: exact numbers from here on
+            hr = modal.yr @ b if rr else np.zeros((0, m))
+            start_res.append(self._pole_residues(vp[real.U], vr[real.U], hp, hr))
+            resid_res.append(self._pole_residues(fp, fr, hp, hr))
+            # g = B − V h = B − 2 Re(Vp hp) − Vr hr, in double-double
+            two = dd_matmul(np.hstack([vp.real, -vp.imag, 0.5 * vr]), np.vstack([hp.real, hp.imag, hr]))
+            g = dd_sub((b, np.zeros_like(b)), (2 * two[0], 2 * two[1]))
+            g = g[0] + g[1]
+            consts.append(g)
+            h_all = np.vstack([hp, hp.conj(), hr.astype(complex)])  # (n, m)
+            cs.append(F[:, :, None] * h_all[None, :, :])  # c_t = F_t h_t: (rows, t, m)
+            gs.append(g)
+        terms = n * len(sources)
+        self.n_terms = terms + len(sources)  # poles (per source), then 1 (and s)
+        start = np.zeros((self.n_terms, real.U.size, m))
+        start[:terms] = np.concatenate(start_res)
+        resid = np.zeros((self.n_terms, n, m))
+        resid[:terms] = np.concatenate(resid_res)
+        for k, g in enumerate(consts):
+            resid[terms + k] = g
+        self.start_res = start.reshape(self.n_terms, real.U.size * m).T.copy()  # (|U| m, terms)
+        self._resid = resid  # the correction's residues are made when a correction is first needed
+        self.hres32 = None
+        # ---- the certificate's coefficients on [|f_l|, |f_l|², 1], per (state i in U, input j)
+        aV = np.abs(V[real.U])  # (|U|, k)
+        dl = np.abs(lam[:, None] - lam[None, :])
+        width = np.maximum(np.abs(lam.real)[:, None], np.abs(lam.real)[None, :])
+        sep = dl >= 4.0 * width
+        np.fill_diagonal(sep, False)
+        p_kt = np.where(sep, 1.0 / np.where(sep, dl, 1.0), 0.0)
+        q_kt = np.where(sep, 0.0, 0.5)
+        np.fill_diagonal(q_kt, 0.5)
+        nU = real.U.size
+        c1 = np.zeros((nU, m, n))  # on |f_l|
+        c2 = np.zeros((nU, m, n))  # on |f_l|²
+        c0 = np.zeros((nU, m))  # on 1
+        alam = np.abs(lam)
+        for k_src, (c, g) in enumerate(zip(cs, gs, strict=True)):
+            yc = np.abs(np.einsum("kn,ntj->ktj", Y, c))  # |Y_k c_t|, (k, t, m)
+            yg = np.abs(Y @ g)  # (k, m)
+            if k_src == 0:  # Σ_k |V_ik| |f_k| (|Y_k g0| + Σ_t |Y_k c_t| |f_k f_t|)
+                single = yg
+                pair = yc
+            else:  # × |s|: |s f_k| ≤ 1 + |λ_k||f_k|, |s f_k f_t| ≤ |f_k| + |λ_t| |f_k f_t|
+                c0 += np.einsum("ik,kj->ij", aV, yg)
+                single = alam[:, None] * yg + yc.sum(axis=1)
+                pair = yc * alam[None, :, None]
+            pp = pair * p_kt[:, :, None]  # (k, t, m)
+            pq = pair * q_kt[:, :, None]
+            c1 += aV[:, None, :] * (single + pp.sum(axis=1)).T[None, :, :]  # on |f_k|
+            c1 += np.moveaxis((aV @ pp.reshape(n, -1)).reshape(nU, n, m), 1, 2)  # on |f_t|
+            c2 += aV[:, None, :] * pq.sum(axis=1).T[None, :, :]
+            c2 += np.moveaxis((aV @ pq.reshape(n, -1)).reshape(nU, n, m), 1, 2)
+        # the rounding of the start's own sum: γ Σ |res| |φ|, |S|, |Q| ≤ |f| + |f̄|, |s f| ≤ 1 + |λ||f|
+        gamma_s = (self.n_terms + 8) * EPS
+        ares = np.abs(start.reshape(self.n_terms, nU, m))
+        for k_src in range(len(sources)):
+            block = ares[k_src * n : (k_src + 1) * n]  # (n: S rows, Q rows, R rows)
+            on_pair = block[:rp] + block[rp : 2 * rp]  # (rp, |U|, m)
+            per_l = np.concatenate([on_pair, on_pair, block[2 * rp :]])  # coefficient of |f_l|
+            per_l = np.moveaxis(per_l, 0, 2)  # (|U|, m, n)
+            if k_src == 0:
+                c1 += gamma_s * per_l
+            else:
+                c0 += gamma_s * per_l.sum(axis=2) * 2
+                c1 += gamma_s * per_l * alam[None, None, :]
+
+        def fold(x):  # onto the members Im λ ≥ 0 (a conjugate's |f| ≤ its partner's for ν ≥ 0)
+            return np.concatenate([x[..., :rp] + x[..., rp : 2 * rp], x[..., 2 * rp :]], axis=-1)
+
+        half = rp + rr
+        self.half = half
+        cert = np.concatenate([fold(c1), fold(c2), c0[:, :, None]], axis=2).reshape(nU * m, 2 * half + 1)
+        # the bound is a sum of non-negative terms: single precision with rows scaled by powers of two and the
+        # result inflated by (1 + 4 (terms + 2) ε32) is still an upper bound, at half the cost
+        row = cert.max(axis=1)
+        self.cert_scale = np.where(row > 0, 2.0 ** np.round(np.log2(np.where(row > 0, row, 1.0))), 1.0)
+        self.cert32 = (cert / self.cert_scale[:, None]).astype(np.float32)
+        self.cert_inflate = 1.0 + 4 * (cert.shape[1] + 2) * float(np.finfo(np.float32).eps)
+        # ‖R‖∞ normwise, for the ρ term: ‖g0‖ + |ν|‖g1‖ + Σ_t max_rows,j |c_t| |f_t| (+ |ν| …)
+        self.r_single = [fold(np.abs(c).max(axis=(0, 2))) for c in cs]  # (half,)
+        self.alam_half = fold(np.concatenate([alam[:rp], np.zeros(rp), alam[2 * rp :]]))
+        self.r_const = [np.abs(g).max() for g in gs]
+        self.vy_norm = float(np.abs(V).sum(axis=1).max() * np.abs(Y).sum(axis=1).max())
+
+    @staticmethod
+    def _pole_residues(vp, vr, hp, hr):
+        """Real residues of ``Σ c f + c̄ f'`` as ``Re c · S + Im c · Q`` (pairs) and ``c · R`` (real poles)."""
+        c = vp[:, :, None] * hp[None, :, :]  # (rows, rp, m)
+        out = [np.moveaxis(c.real, 1, 0), np.moveaxis(c.imag, 1, 0)]
+        if hr.shape[0]:
+            out.append(np.moveaxis(vr[:, :, None] * hr[None, :, :], 1, 0))
+        return np.concatenate(out)  # (n, rows, m)
+
+    def factors(self, fac: np.ndarray, s: np.ndarray) -> np.ndarray:
+        """Frequency factors ``(terms, F)``: ``[S; Q; R]`` (and ``s[S; Q; R]``), then ``1`` (and ``s``)."""
+        rows = [fac] + ([fac * s[None, :]] if self.two else [])
+        rows.append(np.ones((1, s.size), complex))
+        if self.two:
+            rows.append(s[None, :].astype(complex))
+        return np.concatenate(rows)
+
+    def full_inverse_norm(self, fl: np.ndarray) -> np.ndarray:
+        """Bound on ``‖M̃‖∞`` over every row and column: ``‖|V|‖∞ ‖|Y|‖∞ max_l |f_l|`` (it multiplies ρ)."""
+        return self.vy_norm * fl.max(axis=0)
+
+    def start(self, fac: np.ndarray, nu: np.ndarray, rho: np.ndarray, fl: np.ndarray):
+        """``(u0, bound, φ)``: the start ``(|U|, m, F)``, a bound on its error (same shape), the factors.
+
+        ``fl`` is ``|f_l(ν)|`` (:meth:`ModalInverse.distances`).
+        """
+        real, m = self.real, self.m
+        f = nu.size
+        s = 1j * nu
+        phi = self.factors(fac, s)
+        nU = real.U.size
+        u = np.empty((nU * m, f), complex)
+        np.matmul(self.start_res, np.ascontiguousarray(phi).view(float), out=u.view(float))
+        half = self.half
+        basis = np.empty((2 * half + 1, f), np.float32)
+        basis[:half] = fl  # rounded up below by the inflation (|f| in float32: relative ε32)
+        np.multiply(basis[:half], basis[:half], out=basis[half : 2 * half])
+        basis[-1] = 1.0
+        bound = (self.cert32 @ basis).astype(float)  # (|U| m, F)
+        bound *= (self.cert_scale * self.cert_inflate)[:, None]
+        # + ρ/(1−ρ) ‖M̃ R‖∞ ≤ ρ/(1−ρ) ‖M̃‖∞ ‖R‖∞ (normwise; ρ is tiny)
+        r_norm = self.r_const[0] + self.r_single[0] @ fl
+        if self.two:
+            r_norm = (
+                r_norm + np.abs(nu) * self.r_const[1] + self.r_single[1] @ (1 + self.alam_half[:, None] * fl)
+            )  # |s f| ≤ 1 + |λ||f|
+        with np.errstate(divide="ignore"):
+            k = np.where(rho < 1, rho / (1 - rho), np.inf)
+        bound += (k * self.full_inverse_norm(fl) * r_norm)[None, :]
+        return u.reshape(nU, m, f), bound.reshape(nU, m, f), phi
+
+    def start_rounding(self, phi: np.ndarray) -> np.ndarray:
+        """``γ |res| |φ|``: the rounding of the start's sum, componentwise, ``(|U|, m, F)``."""
+        gamma_s = (self.n_terms + 8) * EPS
+        out = (np.abs(self.start_res) @ np.abs(phi)) * gamma_s
+        return out.reshape(self.real.U.size, self.m, phi.shape[1])
+
+    def correct(self, u: np.ndarray, phi: np.ndarray, rho: np.ndarray):
+        """One correction in single precision: ``(u1, β̂, β̂2)``, ``β̂ = ρ/(1−ρ)(‖dz‖∞ + N_M) + N_M`` (normwise).
+
+        ``β̂2 = ρ/(1−ρ) ρ ‖dz‖∞`` is what a further step could at best reach (a lower estimate of its bound).
+
+        The start's own rounding is not corrected by it (its residual is that of the exact sum):
+        the caller adds that part of the start's certificate.
+        """
+        real, modal, m, n = self.real, self.modal, self.m, self.n
+        if self.hres32 is None:  # h = W R directly: residues W @ (residual residues), scaled per input (float32)
+            hres = np.einsum("kn,tnj->tkj", modal.W, self._resid)  # (terms, n, m)
+            scale = np.abs(hres).max(axis=(0, 1))
+            scale = np.where(scale > 0, 2.0 ** -np.round(np.log2(np.where(scale > 0, scale, 1.0))), 1.0)
+            self.col_scale = scale
+            self.hres32 = (hres * scale[None, None, :]).reshape(self.n_terms, n * m).T.astype(np.float32).copy()
+            self.hmax = (np.abs(hres) * scale[None, None, :]).max(axis=2).T.copy()  # (n, terms)
+        f = phi.shape[1]
+        phi32 = np.ascontiguousarray(phi, dtype=np.complex64)
+        h = np.empty((n * m, f), np.complex64)
+        np.matmul(self.hres32, phi32.view(np.float32), out=h.view(np.float32))
+        h = h.reshape(n, m, f)
+        rp = modal.rp
+        S, Q, R = (x[:, None, :] for x in (phi32[:rp], phi32[rp : 2 * rp], phi32[2 * rp : n]))
+        q = np.empty_like(h)
+        tmp = np.empty_like(h[:rp])
+        np.multiply(h[:rp], S, out=q[:rp])
+        np.multiply(h[rp : 2 * rp], Q, out=tmp)
+        q[:rp] += tmp
+        np.multiply(h[:rp], Q, out=q[rp : 2 * rp])
+        np.multiply(h[rp : 2 * rp], S, out=tmp)
+        q[rp : 2 * rp] -= tmp
+        if modal.rr:
+            np.multiply(h[2 * rp :], R, out=q[2 * rp :])
+        dz = np.empty((n, m, f), np.complex64)
+        np.matmul(modal.T32, q.view(np.float32).reshape(n, 2 * m * f), out=dz.view(np.float32).reshape(n, 2 * m * f))
+        inv = (1.0 / self.col_scale)[None, :, None]
+        u = u + dz[real.U] * inv
+        dz_norm = np.abs(dz).max(axis=0) * inv[0]  # ‖dz‖∞ over the full state, (m, F)
+        # N_M: rounding of h, of K h and of T q, each ≤ γ32 (n + terms) of its terms (normwise)
+        abs_phi = np.abs(phi)
+        eta = self.hmax @ abs_phi  # (n, F): Σ_t max_j |h_t| |φ_t| (scaled)
+        k_abs = np.empty_like(eta)
+        k_abs[:rp] = abs_phi[:rp] + abs_phi[rp : 2 * rp]
+        k_abs[rp : 2 * rp] = k_abs[:rp]
+        if modal.rr:
+            k_abs[2 * rp :] = abs_phi[2 * rp : n]
+        eta_pair = eta.copy()
+        eta_pair[:rp] = np.maximum(eta[:rp], eta[rp : 2 * rp])
+        eta_pair[rp : 2 * rp] = eta_pair[:rp]
+        gamma32 = 3 * (n + self.n_terms + 4) * np.finfo(np.float32).eps
+        noise_m = gamma32 * (modal.abs_T @ (k_abs * eta_pair)).max(axis=0)
+        noise_m = noise_m[None, :] * inv[0]  # (m, F)
+        with np.errstate(divide="ignore"):
+            k = np.where(rho < 1, rho / (1.0 - rho), np.inf)[None, :]
+        return u, k * (dz_norm + noise_m) + noise_m, k * rho[None, :] * dz_norm

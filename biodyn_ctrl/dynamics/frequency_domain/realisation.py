@@ -1,0 +1,356 @@
+"""The exactly rescaled realisation that the refined frequency route works on (issue 19).
+
+``H(jω) = C (jωI − A)⁻¹ B(jω) + D(jω)``, ``B(s) = B0 + s B1``. :func:`realise` prepares a state
+space for :mod:`~biodyn_ctrl.dynamics.frequency_domain.refinement`:
+
+1. Time is scaled by ``ω0``, the power of two nearest the geometric mean of the mode band, and the
+   states are balanced (:func:`scipy.linalg.matrix_balance`, powers of two), so ``As = S⁻¹ A S / ω0``
+   is an *exact* rescaling of ``A``: a residual with ``As`` is the residual in the original
+   coordinates, row by row times a power of two (componentwise statements are unchanged by it).
+2. Position--velocity pairs. A row ``i`` of ``As`` with one entry ``α`` (at ``j``) and no input says
+   ``x_i' = α x_j``, so ``x_j = (jν/α) x_i``. Eliminating the velocities leaves ``u`` (positions and
+   unpaired states) and ``Q(ν) u = B_E(ν)``, ``Q = L0 + jν L1 + (jν)² L2`` -- for a network
+   ``M⁻¹(K − ω²M + jωC) x = M⁻¹ f``, the second-order residual in physical coordinates.
+3. Outputs by structure (:class:`OutputPlan`): an output that is a state, a velocity, or the
+   derivative of a state (``C_p = c A_e`` and ``D_p = c B_e``: an acceleration under force,
+   ``a = s² x``) is ``c s^k u_i`` -- without the cancellation of ``−M⁻¹Kx − M⁻¹Cv + M⁻¹f``; the
+   others are ``C z + D``.
+4. Structural zeros: a state no path of nonzero entries of ``A`` leads to from input ``j`` has the
+   response exactly 0 (a boolean closure, once per system).
+
+Frequencies are ``ν = ω/ω0`` here (dimensionless); ``ω`` in rad/s at the callers.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+
+__all__ = ["EPS", "Realisation", "OutputPlan", "realise", "real_matmul", "abs_max"]
+
+EPS = np.finfo(float).eps
+
+
+@dataclass
+class Realisation:
+    As: np.ndarray
+    B0: np.ndarray  # scaled: (jν − As) z = B0 + jν B1
+    B1: np.ndarray | None
+    omega0: float
+    U: np.ndarray  # reduced unknowns (states kept)
+    E: np.ndarray  # equations (rows kept)
+    P: np.ndarray  # position of each pair (in U)
+    V: np.ndarray  # its velocity (eliminated)
+    alpha: np.ndarray  # As[P, V]
+    pos_in_U: np.ndarray
+    vel_in_E: np.ndarray
+    L01: np.ndarray  # [L0; L1], (2|E|, |U|)
+    L_norms: tuple  # ‖L0‖∞, ‖L1‖∞, ‖L2‖∞
+    outputs: OutputPlan
+    zero: tuple = (np.zeros(0, int), np.zeros(0, int))  # (i in U, j): states no path in A leads to from input j
+
+
+@dataclass
+class OutputPlan:
+    """``y = C z + D`` split by structure: monomial rows ``y_p = c s^k u_i + d_p(s)`` and dense rows.
+
+    A monomial row is an output that is one state (``k = 0``), one velocity (``k = 1`` on its
+    position), or the derivative of a state, ``C_p = c A_e`` (``y = c (s z_e − B_e) + D_p``) --
+    for a mechanical network's accelerations ``a = s² x`` exactly, without the cancellation of
+    ``−M⁻¹K x − M⁻¹C v + M⁻¹f``. A *pure* monomial row has ``d_p = 0``: its value is a state
+    times a factor, so its relative error is that state's. Arrays are ``(rows, m, F)``.
+    """
+
+    p: int
+    m: int
+    mono_rows: np.ndarray
+    mono_index: np.ndarray  # into u
+    mono_coef: np.ndarray
+    mono_power: np.ndarray
+    mono_d0: np.ndarray  # (rows, m)
+    mono_d1: np.ndarray | None
+    dense_rows: np.ndarray
+    Cu: np.ndarray  # dense rows on u
+    Cv: np.ndarray  # dense rows on s u (velocities)
+    dense_d0: np.ndarray
+    dense_d1: np.ndarray | None
+
+    def __post_init__(self):
+        d = np.abs(self.mono_d0).sum(axis=1) + (0 if self.mono_d1 is None else np.abs(self.mono_d1).sum(axis=1))
+        self.pure = (d == 0) & (self.mono_coef != 0)
+        affine = ~self.pure & ((d != 0) | (self.mono_coef != 0))
+        self.pure_static = np.unique(self.mono_index[self.pure & (self.mono_power == 0)])
+        self.pure_moving = np.unique(self.mono_index[self.pure & (self.mono_power > 0)])
+        self.tested = np.sort(np.concatenate([self.mono_rows[affine], self.dense_rows]))  # rows tested one by one
+        self.where = {int(r): k for k, r in enumerate(self.mono_rows)}
+        # per monomial row, once: (state, coefficient, power, k, has d0, has d1); rows of one state together
+        self._step = [
+            (
+                int(self.mono_index[k]),
+                float(self.mono_coef[k]),
+                int(self.mono_power[k]),
+                k,
+                bool(self.mono_d0[k].any()),
+                self.mono_d1 is not None and bool(self.mono_d1[k].any()),
+            )
+            for k in range(self.mono_rows.size)
+        ]
+        self._steps = sorted(
+            ((int(self.mono_rows[k]),) + self._step[k] for k in range(self.mono_rows.size)), key=lambda step: step[1]
+        )
+
+    def evaluate(self, u: np.ndarray, s: np.ndarray, rows: np.ndarray | None = None, out=None) -> np.ndarray:
+        """Outputs ``rows`` (default all), ``(rows, m, F)``, of the reduced vector ``u`` (``(|U|, m, F)``)."""
+        everything = rows is None
+        rows = np.arange(self.p) if rows is None else rows
+        y = np.empty((rows.size, self.m, s.size), complex) if out is None else out
+        nu2 = (s * s).real  # s² = −ν² is real
+        if everything:
+            steps = self._steps
+        else:
+            steps = [(slot,) + self._step[self.where[int(r)]] for slot, r in enumerate(rows) if int(r) in self.where]
+        for slot, index, coef, power, k, d0, d1 in steps:  # a loop over output rows (not frequencies)
+            if power == 0:
+                np.multiply(u[index], coef, out=y[slot])
+            elif power == 1:
+                np.multiply(u[index], (coef * s)[None, :], out=y[slot])
+            else:  # a real factor (complex × real is cheaper than complex × complex)
+                np.multiply(u[index], (coef * nu2)[None, :], out=y[slot])
+            if d0:
+                y[slot] += self.mono_d0[k][:, None]
+            if d1:
+                y[slot] += self.mono_d1[k][:, None] * s[None, :]
+        dense_slots = np.flatnonzero(np.isin(rows, self.dense_rows))
+        if dense_slots.size:
+            pick = np.searchsorted(self.dense_rows, rows[dense_slots])
+            both = real_matmul(np.vstack([self.Cu[pick], self.Cv[pick]]), u)
+            k = pick.size
+            dense = both[:k]
+            dense += both[k:] * s
+            dense += self.dense_d0[pick][:, :, None]
+            if self.dense_d1 is not None:
+                dense += self.dense_d1[pick][:, :, None] * s
+            y[dense_slots] = dense
+        return y
+
+    def errors(self, bound: np.ndarray, nu: np.ndarray, rows: np.ndarray) -> np.ndarray:
+        """``|Δy_p| ≤ (|C| b)_p`` for a bound ``b`` on ``|Δu|`` (``(|U|, m, F)`` or normwise ``(1, m, F)``)."""
+        if bound.shape[0] == 1:
+            return self.weights(nu, rows)[:, None, :] * bound
+        a = np.abs(nu)
+        out = np.empty((rows.size, self.m, nu.size))
+        dense_slots = []
+        for slot, row in enumerate(rows):  # output rows
+            k = self.where.get(int(row))
+            if k is None:
+                dense_slots.append(slot)
+                continue
+            out[slot] = abs(self.mono_coef[k]) * a[None, :] ** self.mono_power[k] * bound[self.mono_index[k]]
+        if dense_slots:
+            dense_slots = np.array(dense_slots)
+            pick = np.searchsorted(self.dense_rows, rows[dense_slots])
+            k, m, f = bound.shape
+            flat = bound.reshape(k, m * f)
+            both = (np.vstack([np.abs(self.Cu[pick]), np.abs(self.Cv[pick])]) @ flat).reshape(-1, m, f)
+            out[dense_slots] = both[: pick.size] + both[pick.size :] * a
+        return out
+
+    def weights(self, nu: np.ndarray, rows: np.ndarray) -> np.ndarray:
+        """``w_p(ν)`` with ``|Δy_p| ≤ w_p ‖Δu‖∞`` for ``rows``, ``(rows, F)``."""
+        w = np.empty((rows.size, nu.size))
+        a = np.abs(nu)
+        dense_pos = {int(r): k for k, r in enumerate(self.dense_rows)}
+        cu, cv = np.abs(self.Cu).sum(axis=1), np.abs(self.Cv).sum(axis=1)
+        for slot, row in enumerate(rows):  # output rows
+            k = self.where.get(int(row))
+            if k is not None:
+                w[slot] = abs(self.mono_coef[k]) * a ** self.mono_power[k]
+            else:
+                k = dense_pos[int(row)]
+                w[slot] = cu[k] + a * cv[k]
+        return w
+
+    def floor(self, u: np.ndarray, nu: np.ndarray, rows: np.ndarray) -> np.ndarray:
+        """The rounding bound of forming each ``y_p`` of ``rows``, ``n ε (|C||z| + |D|)``: ``(rows, m, F)``."""
+        gamma = 4 * EPS * (self.Cu.shape[1] + 2)
+        out = np.zeros((rows.size, self.m, nu.size))
+        a = np.abs(nu)
+        dense_slots = []
+        for slot, row in enumerate(rows):  # output rows
+            k = self.where.get(int(row))
+            if k is None:
+                dense_slots.append(slot)
+                continue
+            d = np.abs(self.mono_d0[k])[:, None]
+            if self.mono_d1 is not None:
+                d = d + np.abs(self.mono_d1[k])[:, None] * a[None, :]
+            size = abs(self.mono_coef[k]) * a ** self.mono_power[k]
+            out[slot] = gamma * (size[None, :] * np.abs(u[self.mono_index[k]]) + d)
+        if dense_slots:
+            dense_slots = np.array(dense_slots)
+            pick = np.searchsorted(self.dense_rows, rows[dense_slots])
+            au = np.abs(u)
+            k, m, f = au.shape
+            both = (np.vstack([np.abs(self.Cu[pick]), np.abs(self.Cv[pick])]) @ au.reshape(k, m * f)).reshape(-1, m, f)
+            size = both[: pick.size] + both[pick.size :] * a + np.abs(self.dense_d0[pick])[:, :, None]
+            if self.dense_d1 is not None:
+                size += np.abs(self.dense_d1[pick])[:, :, None] * a
+            out[dense_slots] = gamma * size
+        return out
+
+
+def _pairs(As, B0, B1):
+    """Rows ``i`` with ``x_i' = α x_j`` (one entry, no input) whose target ``j`` is a dynamic row."""
+    single = np.count_nonzero(As, axis=1) == 1
+    single &= ~np.any(B0 != 0, axis=1)
+    if B1 is not None:
+        single &= ~np.any(B1 != 0, axis=1)
+    rows = np.flatnonzero(single)
+    targets = np.argmax(As[rows] != 0, axis=1) if rows.size else np.zeros(0, int)
+    keep = (targets != rows) & ~single[targets]
+    rows, targets = rows[keep], targets[keep]
+    unique, counts = np.unique(targets, return_counts=True)
+    keep = ~np.isin(targets, unique[counts > 1])  # two positions with one velocity: no pair
+    return rows[keep], targets[keep]
+
+
+def _plan(A, B0, B1, C, D0, D1, scale, omega0, U, V, P, alpha, pos_in_U) -> OutputPlan:
+    """Classify the output rows (in the original coordinates, by exact equality), vectorised."""
+    p, n = C.shape
+    m = D0.shape[1]
+    has_d1 = D1 is not None or B1 is not None
+    where_u = np.full(n, -1)
+    where_u[U] = np.arange(U.size)
+    vel_pos = np.full(n, -1)
+    vel_pos[V] = pos_in_U
+    vel_alpha = np.ones(n)
+    vel_alpha[V] = alpha
+    Cs = C * scale[None, :]
+    nnz = np.count_nonzero(C, axis=1)
+    first = np.argmax(C != 0, axis=1)
+    rows = np.arange(p)
+    mono = nnz <= 1
+    index = np.zeros(p, int)
+    coef = np.zeros(p)
+    power = np.zeros(p, int)
+    d0 = D0.astype(float).copy()
+    d1 = (np.zeros((p, m)) if D1 is None else D1.astype(float).copy()) if has_d1 else None
+    single = np.flatnonzero(nnz == 1)
+    k = first[single]
+    in_u = where_u[k] >= 0
+    index[single] = np.where(in_u, where_u[k], vel_pos[k])
+    coef[single] = Cs[single, k] / np.where(in_u, 1.0, vel_alpha[k])
+    power[single] = np.where(in_u, 0, 1)
+    # derivative rows: C_p = c A_e exactly → y = c s_e ω0 (jν zs_e) + (D_p − c B_e)
+    same = (A != 0)[None, :, :] == (C != 0)[:, None, :]
+    cand_r, cand_e = np.nonzero(same.all(axis=2) & (nnz >= 2)[:, None])
+    if cand_r.size:
+        c = C[cand_r, first[cand_r]] / A[cand_e, first[cand_r]]
+        exact = np.all(C[cand_r] == c[:, None] * A[cand_e], axis=1)
+        cand_r, cand_e, c = cand_r[exact], cand_e[exact], c[exact]
+        # only where D_p = c B_e (then y = c s z_e exactly, e.g. a = s² x under force); otherwise
+        # y = c s z_e + (D_p − c B_e) can cancel where C z + D does not (absolute acceleration in
+        # coordinates relative to a moving base), so such a row stays a dense row
+        pure = np.all(D0[cand_r] == c[:, None] * B0[cand_e], axis=1)
+        if B1 is not None:
+            pure &= np.all(c[:, None] * B1[cand_e] == (0.0 if D1 is None else D1[cand_r]), axis=1)
+        elif D1 is not None:
+            pure &= np.all(D1[cand_r] == 0.0, axis=1)
+        cand_r, cand_e, c = cand_r[pure], cand_e[pure], c[pure]
+        cand_r, keep = np.unique(cand_r, return_index=True)  # the first equation row that matches
+        cand_e, c = cand_e[keep], c[keep]
+        mono[cand_r] = True
+        e_in_u = where_u[cand_e] >= 0
+        index[cand_r] = np.where(e_in_u, where_u[cand_e], vel_pos[cand_e])
+        coef[cand_r] = c * scale[cand_e] * omega0 / np.where(e_in_u, 1.0, vel_alpha[cand_e])
+        power[cand_r] = np.where(e_in_u, 1, 2)
+        d0[cand_r] = D0[cand_r] - c[:, None] * B0[cand_e]
+        if has_d1 and B1 is not None:
+            d1[cand_r] -= c[:, None] * B1[cand_e]
+    dense = rows[~mono]
+    mono_rows = rows[mono]
+    Cu = Cs[np.ix_(dense, U)] if dense.size else np.zeros((0, U.size))
+    Cv = np.zeros((dense.size, U.size))
+    if dense.size and V.size:
+        Cv[:, pos_in_U] += Cs[np.ix_(dense, V)] / alpha[None, :]
+    # the s-coefficients in scaled units: s (rad/s) = ω0 · jν
+    return OutputPlan(
+        p,
+        m,
+        mono_rows,
+        index[mono],
+        coef[mono],
+        power[mono],
+        d0[mono],
+        None if d1 is None else d1[mono] * omega0,
+        dense,
+        Cu,
+        Cv,
+        d0[dense] if dense.size else np.zeros((0, m)),
+        None if d1 is None else d1[dense] * omega0,
+    )
+
+
+def realise(A, B0, B1, C, D0, D1, poles) -> Realisation:
+    n = A.shape[0]
+    magnitude = np.abs(poles)
+    magnitude = magnitude[magnitude > 1e-12 * max(magnitude.max(initial=0.0), 1.0)]
+    omega0 = math.sqrt(magnitude.min() * magnitude.max()) if magnitude.size else 1.0
+    omega0 = 2.0 ** round(math.log2(omega0))  # a power of two: As = A/ω0 exactly
+    As = A / omega0
+    if n:
+        _, (scale, _) = scipy.linalg.matrix_balance(As, permute=False, separate=True)  # powers of two
+    else:
+        scale = np.ones(0)
+    As = As * scale[None, :] / scale[:, None]
+    B0s = B0 / omega0 / scale[:, None]
+    B1s = None if B1 is None else B1 / scale[:, None]  # s B1 = jν ω0 B1
+    P, V = _pairs(As, B0s, B1s)
+    alpha = As[P, V]
+    U = np.setdiff1d(np.arange(n), V)
+    E = np.setdiff1d(np.arange(n), P)
+    pos_in_U = np.searchsorted(U, P)
+    vel_in_E = np.searchsorted(E, V)
+    L0 = -As[np.ix_(E, U)]
+    L1 = (E[:, None] == U[None, :]).astype(float)
+    L1[:, pos_in_U] -= As[np.ix_(E, V)] / alpha[None, :]
+    norms = (
+        np.abs(L0).sum(axis=1).max(initial=0.0),
+        np.abs(L1).sum(axis=1).max(initial=0.0),
+        float(np.max(1.0 / np.abs(alpha), initial=0.0)),
+    )
+    plan = _plan(A, B0, B1, C, D0, D1, scale, omega0, U, V, P, alpha, pos_in_U)
+    # structural zeros: state i is reached from input j only along nonzero entries of A (exactly 0 otherwise)
+    reach = (B0 != 0) if B1 is None else (B0 != 0) | (B1 != 0)
+    pattern = (A != 0).astype(np.int64)
+    for _ in range(n):  # at most n steps of a boolean closure (once per system)
+        grown = reach | ((pattern @ reach.astype(np.int64)) > 0)
+        if np.array_equal(grown, reach):
+            break
+        reach = grown
+    zero = np.nonzero(~reach[U])
+    return Realisation(
+        As, B0s, B1s, omega0, U, E, P, V, alpha, pos_in_U, vel_in_E, np.vstack([L0, L1]), norms, plan, zero
+    )
+
+
+def real_matmul(matrix: np.ndarray, z: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    """Real ``matrix`` times complex ``z`` (``(k, m, F)``) as one real GEMM on the real view."""
+    k, m, f = z.shape
+    if not z.flags.c_contiguous:
+        z = np.ascontiguousarray(z)
+    if out is None:
+        out = np.empty((matrix.shape[0], m, f), complex)
+    np.matmul(matrix, z.view(float).reshape(k, 2 * m * f), out=out.view(float).reshape(matrix.shape[0], 2 * m * f))
+    return out
+
+
+def abs_max(x: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """``max_i |x_i|`` over the first axis of a complex ``(k, m, F)`` array (``out`` a real work array)."""
+    if x.shape[0] == 0:
+        return np.zeros(x.shape[1:])
+    np.abs(x, out=out)
+    return out.max(axis=0)

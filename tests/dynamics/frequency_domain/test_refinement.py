@@ -1,0 +1,278 @@
+"""The default frequency route (issue 19): the modal form certified or refined to every value's 1e-8.
+
+The truth is an independent computation: the complex solve of ``(K − ω²M + jωC) X = F`` in absolute
+coordinates (``v = jωX``, ``a = −ω²X``), the same solve with the platform's drive ``(k_g + jωc_g)`` for
+the named responses, and for the relative-coordinate realisations (base excitation, a body on a seat)
+the realisation's own batched LU solve wherever its rounding bound says the realisation holds the
+value. Every comparison is pointwise: each value against itself.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import biodyn_ctrl as bd
+from biodyn_ctrl import BiodynError, LumpedModel
+from biodyn_ctrl.design.blocks import seat
+from biodyn_ctrl.design.mounting import mount
+from biodyn_ctrl.dynamics.eigenbasis import modal_basis
+from biodyn_ctrl.dynamics.frequency_domain.biodynamic import base_drive, transmissibility
+from biodyn_ctrl.dynamics.frequency_domain.modal_certificate import ModalInverse, ModalStart
+from biodyn_ctrl.dynamics.frequency_domain.realisation import realise
+from biodyn_ctrl.dynamics.frequency_domain.refinement import (
+    MIN_FREQUENCIES,
+    ROUTE_SOLVE,
+    _Refiner,
+    _solve,
+    refined_statespace_response,
+)
+from biodyn_ctrl.dynamics.frequency_domain.solve import ss_response
+from biodyn_ctrl.dynamics.systems import to_statespace
+
+RTOL = 1e-8
+INPUTS = ["F_feet", "F_hands", "F_right_hand", "F_left_hand"]
+BAND = np.geomspace(0.1, 1000.0, 1500)  # Hz: below the first mode to far above the last
+
+
+def force_truth(model, omega):
+    pencil = model.K[None] - omega[:, None, None] ** 2 * model.M[None] + 1j * omega[:, None, None] * model.C[None]
+    forces = np.column_stack([model.force_vector(name) for name in INPUTS])
+    x = np.linalg.solve(pencil, np.broadcast_to(forces, (len(omega),) + forces.shape))
+    return np.concatenate([x, 1j * omega[:, None, None] * x, -(omega[:, None, None] ** 2) * x], axis=1)
+
+
+def base_truth(model, omega, outputs):
+    """``a_<dof>/a_base`` and ``F_base/a_base`` by the complex solve in absolute coordinates."""
+    pencil = model.K[None] - omega[:, None, None] ** 2 * model.M[None] + 1j * omega[:, None, None] * model.C[None]
+    drive = model.ground_stiffness()[None, :] + 1j * omega[:, None] * model.ground_damping()[None, :]
+    x = np.linalg.solve(pencil, drive[..., None])[..., 0]
+    rows = np.array([model.masses if name == "F_base" else np.eye(model.n)[model.index(name[2:])] for name in outputs])
+    offset = np.array([getattr(model, "base_mass", 0.0) if name == "F_base" else 0.0 for name in outputs])
+    return (x @ rows.T + offset)[:, :, None]
+
+
+def deepest_minima(truth_fn, omega, count=30, iterations=30):
+    """The deepest local minima of every channel's |H| (antiresonances), by golden section (rad/s)."""
+    flat = np.abs(truth_fn(omega)).reshape(omega.size, -1)
+    idx, ch = np.nonzero((flat[1:-1] < flat[:-2]) & (flat[1:-1] < flat[2:]))
+    idx = idx + 1
+    depth = flat[idx, ch] / np.maximum(flat[idx - 1, ch], flat[idx + 1, ch])
+    keep = np.argsort(depth)[:count]
+    idx, ch = idx[keep], ch[keep]
+    lo, hi = omega[idx - 1], omega[idx + 1]
+    g = (np.sqrt(5) - 1) / 2
+    for _ in range(iterations):
+        a, b = hi - g * (hi - lo), lo + g * (hi - lo)
+        v = np.abs(truth_fn(np.concatenate([a, b]))).reshape(2 * a.size, -1)
+        left = v[np.arange(a.size), ch] < v[a.size + np.arange(a.size), ch]
+        hi, lo = np.where(left, b, hi), np.where(left, lo, a)
+    return (lo + hi) / 2
+
+
+def pointwise(approx, truth, mask=None):
+    scale = np.abs(truth)
+    ok = (scale > 0) if mask is None else (scale > 0) & mask
+    return float((np.abs(approx - truth)[ok] / scale[ok]).max())
+
+
+def matrices(system):
+    return tuple(np.asarray(x, float) for x in (system.A, system.B, system.C, system.D))
+
+
+BODIES = {"thesis": bd.thesis_model, "standing": bd.standing_model, "calibrated": bd.calibrated_model}
+
+
+@pytest.fixture(scope="module", params=sorted(BODIES))
+def body(request):
+    return request.param, BODIES[request.param]()
+
+
+def test_force_response_every_value_to_1e8_of_itself(body):
+    """4 force inputs × 45 outputs (x, v, a of every segment), 0.1–1000 Hz with the deepest antiresonances."""
+    name, model = body
+    omega = 2 * np.pi * BAND
+    deep = deepest_minima(lambda w: force_truth(model, w), omega)
+    omega = np.union1d(omega, deep)
+    truth = force_truth(model, omega)
+    system = to_statespace(model, "force", inputs=INPUTS)
+    h, info = refined_statespace_response(*matrices(system), omega, diagnostics=True)
+    assert pointwise(h, truth) <= RTOL
+    # the front door's default is this route (Hz at the user's side)
+    front = bd.frequency_response(system, omega / (2 * np.pi))
+    assert front.method.startswith("state-space (modal, certified")
+    assert pointwise(front.response, truth) <= RTOL
+    # the comparison reached what it is meant to: far above the modes the smallest values are tiny,
+    # and the antiresonances are deep (each minimum far below its channel's typical size)
+    assert np.abs(truth).min() < 1e-13
+    at_minima = np.abs(force_truth(model, deep)).reshape(deep.size, -1)
+    assert np.min(at_minima / np.median(np.abs(truth).reshape(omega.size, -1), axis=0)) < 1e-3
+    # most frequencies never reach the solve (the route is not the solve in disguise)
+    assert np.mean(info.route == ROUTE_SOLVE) < 0.5
+
+
+def test_named_responses_every_value_to_1e8_of_itself(body):
+    """Transmissibility to every segment and the apparent mass, absolute coordinates, 0.1–1000 Hz."""
+    name, model = body
+    outputs = [f"a_{d}" for d in model.dofs]
+    exact = base_truth(model, 2 * np.pi * BAND, outputs + ["F_base"])
+    trans = transmissibility(model, BAND, to=list(model.dofs))
+    mass = bd.apparent_mass(model, BAND)
+    assert pointwise(trans.response, exact[:, :-1]) <= RTOL
+    assert pointwise(mass.response, exact[:, -1:]) <= RTOL
+    assert trans.method.startswith("absolute coordinates")
+    if name == "calibrated":  # modal damping: a dense C ties every segment to the platform
+        assert np.count_nonzero(model.C) == model.n**2
+    else:  # far above the modes, a far segment's transmissibility is tiny
+        assert np.abs(exact).min() < 1e-10
+
+
+def test_base_excitation_and_a_mounted_body_agree_with_their_realisation():
+    """Relative coordinates: judged where the realisation itself holds the value (ss_response's bound)."""
+    omega = 2 * np.pi * np.geomspace(0.1, 1000.0, 600)
+    systems = [
+        to_statespace(bd.standing_model(), "base"),
+        mount(bd.standing_model(), seat(60e3, 600.0, 3.0, suspension=(15.0, 12e3, 800.0))),
+    ]
+    for system in systems:
+        solve, bound = ss_response(system, omega, error_bound=True)
+        solve, bound = np.moveaxis(solve, -1, 0), np.moveaxis(bound, -1, 0)
+        held = bound <= 1e-10 * np.abs(solve)
+        assert held.mean() > 0.8
+        h = refined_statespace_response(*matrices(system), omega)
+        assert pointwise(h, solve, held) <= RTOL
+
+
+def test_accelerations_are_exact_multiples_of_displacement():
+    """Under force, a = C z + D equals s² x exactly (C_a = A_v, D_a = B_v): the route gives −ω² x."""
+    model = bd.thesis_model()
+    system = to_statespace(model, "force", inputs=["F_feet"])
+    omega = 2 * np.pi * np.geomspace(0.5, 200.0, 64)
+    h = refined_statespace_response(*matrices(system), omega)
+    n = model.n
+    np.testing.assert_array_equal(h[:, 2 * n :, 0], -(omega[:, None] ** 2) * h[:, :n, 0] * 1.0)
+    A, B, C, D = matrices(system)
+    real = realise(A, B, None, C, D, None, np.linalg.eigvals(A))
+    assert real.outputs.dense_rows.size == 0 and real.P.size == n  # every output a state, velocity or s² x
+    A, B, C, D = matrices(to_statespace(model, "base"))
+    real = realise(A, B, None, C, D, None, np.linalg.eigvals(A))
+    assert set(real.outputs.dense_rows.tolist()) >= set(range(n))  # a = s ż + a_base cancels: kept as C z + D
+
+
+def _nearly_defective(kappa=5e5, zeta=3e-9, w0=2 * np.pi * 5.0, split=1e-6):
+    """Two lightly damped pairs ~1e-6 apart, coupled so that the eigenvalue condition is ``kappa`` (< 1e6)."""
+
+    def block(s, w):
+        return np.array([[s, w], [-w, s]])
+
+    w1, w2 = w0, w0 * (1 + split)
+    A = np.block([[block(-zeta * w1, w1), kappa * (w2 - w1) * np.eye(2)], [np.zeros((2, 2)), block(-zeta * w2, w2)]])
+    return A, np.array([[0.0], [0.0], [0.0], [1.0]]), np.eye(4), np.zeros((4, 1))
+
+
+def test_falls_back_exactly_where_refinement_cannot_converge():
+    w0 = 2 * np.pi * 5.0
+    A, B, C, D = _nearly_defective()
+    near = np.geomspace(1e-9, 1e-3, 150)
+    omega = np.sort(np.concatenate([w0 * np.linspace(0.5, 2.0, 300), w0 * (1 + near), w0 * (1 - near)]))
+    h, info = refined_statespace_response(A, B, C, D, omega, diagnostics=True)
+    assert 1e5 < info.condition < 1e6  # diagonalisable, below the refusal threshold
+    solve = refined_statespace_response(A, B, C, D, omega, algorithm="solve")
+    unchecked = refined_statespace_response(A, B, C, D, omega, algorithm="refine-only")  # 2 steps, no fallback
+    miss = (np.abs(unchecked - solve) / np.abs(solve)).max(axis=(1, 2)) > RTOL
+    fallback = info.route == ROUTE_SOLVE
+    assert miss.any()  # there is something to fall back for
+    assert np.all(fallback[miss])  # wherever two refinement steps miss 1e-8, the solve is taken
+    assert np.all(np.abs(omega[fallback] / w0 - 1) < 1e-5)  # and only in a narrow band around the pair
+    assert not fallback[np.abs(omega / w0 - 1) > 1e-4].any()
+    assert pointwise(h, solve) <= RTOL
+    assert "solved at" in info.summary()
+
+
+def test_defective_rigid_body_solves_everywhere_and_refuses_0_hz():
+    free = LumpedModel({"a": 1.0, "b": 2.0}, [("a", "b", 100.0)], [("a", "b", 1.0)])
+    system = to_statespace(free, "force")
+    omega = 2 * np.pi * np.geomspace(0.01, 100.0, 200)
+    h, info = refined_statespace_response(*matrices(system), omega, diagnostics=True)
+    assert np.all(info.route == ROUTE_SOLVE) and "condition" in info.reason
+    expected = np.moveaxis(ss_response(system, omega), -1, 0)
+    assert pointwise(h, expected) <= 1e-10
+    with pytest.raises(BiodynError, match="undamped pole"):
+        refined_statespace_response(*matrices(system), np.array([0.0, 1.0]))
+
+
+def test_refuses_a_frequency_on_an_undamped_pole():
+    osc = LumpedModel({"m": 1.0}, [("m", "ground", 100.0)])  # no damper: poles at ±10j rad/s
+    with pytest.raises(BiodynError, match="undamped pole"):
+        refined_statespace_response(*matrices(to_statespace(osc)), np.linspace(9.0, 11.0, 21))
+    with pytest.raises(BiodynError, match="undamped pole"):
+        bd.frequency_response(to_statespace(osc), np.linspace(9.0, 11.0, 21) / (2 * np.pi))
+
+
+@pytest.mark.parametrize("field", ["A", "B", "C", "D"])
+def test_nan_entries_are_one_clear_error(field):
+    A, B, C, D = matrices(to_statespace(bd.thesis_model(), "force", inputs=["F_feet"]))
+    parts = {"A": A, "B": B, "C": C, "D": D}
+    parts[field] = parts[field].copy()
+    parts[field][1, 0] = np.nan
+    with pytest.raises(BiodynError, match=rf"^{field}\[1, 0\] = nan: .*NaN"):
+        refined_statespace_response(parts["A"], parts["B"], parts["C"], parts["D"], np.linspace(1, 100, 50))
+
+
+def test_the_front_door_refuses_an_unknown_algorithm_and_a_nan_system():
+    import control
+
+    system = to_statespace(bd.thesis_model(), "force", inputs=["F_feet"])
+    with pytest.raises(BiodynError, match=r"'auto', 'modal', 'solve'"):
+        bd.frequency_response(system, [1.0, 2.0], algorithm="fastest")
+    A, B, C, D = matrices(system)
+    A[3, 20] = np.nan
+    bad = control.ss(A, B, C, D, inputs=system.input_labels, outputs=system.output_labels)
+    with pytest.raises(BiodynError, match=r"A\[3, 20\] = nan"):
+        bd.frequency_response(bad, np.linspace(1.0, 10.0, 40))
+
+
+def test_real_poles_and_few_frequencies():
+    """An overdamped network has real poles; fewer than MIN_FREQUENCIES frequencies go to the solve."""
+    chain = LumpedModel(
+        {"a": 1.0, "b": 2.0, "c": 0.5},
+        [("a", "ground", 1e3), ("b", "a", 2e3), ("c", "b", 5e2)],
+        [("a", "ground", 400.0), ("b", "a", 300.0), ("c", "b", 90.0)],
+    )
+    system = to_statespace(chain, "force")
+    assert np.any(np.abs(np.linalg.eigvals(system.A).imag) == 0)
+    omega = 2 * np.pi * np.geomspace(0.01, 500.0, 400)
+    pencil = chain.K[None] - omega[:, None, None] ** 2 * chain.M[None] + 1j * omega[:, None, None] * chain.C[None]
+    x = np.linalg.solve(pencil, np.broadcast_to(np.eye(3), (omega.size, 3, 3)))
+    h = refined_statespace_response(*matrices(system), omega)
+    assert pointwise(h[:, :3, :3], x) <= RTOL
+    few, info = refined_statespace_response(*matrices(system), omega[: MIN_FREQUENCIES - 1], diagnostics=True)
+    assert np.all(info.route == ROUTE_SOLVE)
+    assert pointwise(few[:, :3, :3], x[: MIN_FREQUENCIES - 1]) <= 1e-12
+
+
+@pytest.mark.parametrize("excitation", ["force", "base", "named"])
+def test_the_start_certificate_bounds_the_actual_error(excitation):
+    """Step 0 accepts the modal start on its a-posteriori bound: the bound must exceed the actual error."""
+    model = bd.standing_model()  # its start errors reach 4e-9: measurable against the reference
+    if excitation == "named":  # absolute coordinates, drive (k_g + s c_g) x_b: the B1 terms
+        A, B, B1 = base_drive(model)
+        C, D = np.hstack([np.eye(model.n), np.zeros((model.n, model.n))]), np.zeros((model.n, 1))
+    else:
+        system = to_statespace(model, excitation, **({"inputs": INPUTS} if excitation == "force" else {}))
+        (A, B, C, D), B1 = matrices(system), None
+    real = realise(A, B, B1, C, D, None, np.linalg.eigvals(A))
+    modal = ModalInverse(real.As, modal_basis(real.As), real.U, real.E)
+    nu = 2 * np.pi * np.geomspace(0.1, 1000.0, 1000) / real.omega0
+    fl = modal.distances(nu)
+    u0, bound, _ = ModalStart(real, modal).start(modal.factors(nu), nu, modal.rho(nu, fl), fl)
+    lu = np.empty_like(u0)
+    _solve(real, nu, lu, np.arange(nu.size))
+    work = _Refiner(real, modal, nu, u0.shape[1])
+    reference = lu.copy()
+    for _ in range(2):  # the LU solution refined twice with the direct residual
+        reference += work.correct(work.residual(reference, work.rhs()))
+    error = np.abs(u0 - reference)
+    measurable = error > 100 * np.abs(lu - reference)  # where the reference is much better than the start
+    assert measurable.mean() > 0.1
+    assert np.all(error[measurable] <= bound[measurable])
