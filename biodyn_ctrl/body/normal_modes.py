@@ -22,13 +22,16 @@ A left/right mirror-symmetric body is decomposed by its symmetric and antisymmet
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 import scipy.linalg
 
 from biodyn_ctrl.body.elements import check_model
 from biodyn_ctrl.body.mirror import mirror_blocks, reference_entries
+
+if TYPE_CHECKING:  # pandas is imported by the tables only: building a model needs none of it
+    import pandas as pd
 
 __all__ = [
     "ROUND_OFF_MASS_FRACTION",
@@ -92,6 +95,8 @@ class NormalModes:
         >>> table["effective mass (kg)"].round(12).tolist(), table["participation (kg^0.5)"].abs().round(6).tolist()
         ([2.0, 0.0], [1.414214, 0.0])
         """
+        import pandas as pd
+
         total = float(self.effective_mass.sum())
         round_off = self.effective_mass < ROUND_OFF_MASS_FRACTION * total
         mass = np.where(round_off, 0.0, self.effective_mass)
@@ -117,6 +122,8 @@ class NormalModes:
         >>> normal_modes(osc).shapes_table().to_dict()
         {'mode 1 (1.592 Hz)': {'m': 0.5}}
         """
+        import pandas as pd
+
         columns = [f"mode {r + 1} ({f:.3f} Hz)" for r, f in enumerate(self.frequencies_hz)]
         return pd.DataFrame(self.shapes, index=pd.Index(self.dofs, name="dof"), columns=columns)
 

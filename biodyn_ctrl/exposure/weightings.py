@@ -25,14 +25,17 @@ import functools
 import math
 from dataclasses import dataclass
 from importlib import resources
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
 import scipy.signal
 import yaml
 
 from biodyn_ctrl.errors import BiodynError
 from biodyn_ctrl.validation import real_array, sample_rate
+
+if TYPE_CHECKING:  # python-control is imported only where a weighting becomes a state space
+    import control
 
 __all__ = [
     "WEIGHTING_NAMES",
@@ -249,6 +252,8 @@ def weighting(
     >>> round(float(abs(Wk(2j * np.pi * 6.309573))), 3)  # ISO 8041-1 Table B.8: 1.054
     1.054
     """
+    import control  # here, not at import: evaluating exposure needs no python-control
+
     sections = analog_sections(name, band_limiting)
     A = np.zeros((0, 0))
     B = np.zeros((0, 1))

@@ -38,16 +38,18 @@ from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import scipy.optimize
 
 from biodyn_ctrl.body.anthropometry import Subject
 from biodyn_ctrl.body.standing import THESIS_CITATION, StandingModel, standing_model
 from biodyn_ctrl.errors import InputFileError
 from biodyn_ctrl.mapping_files import number, read_mapping
-from biodyn_ctrl.studies.fitting import FitResult, fit
 from biodyn_ctrl.validation import is_whole_number
+
+if TYPE_CHECKING:  # the fit's machinery (scipy.optimize, the responses, python-control) only where a fit runs
+    from biodyn_ctrl.studies.fitting import FitResult
 
 __all__ = [
     "CALIBRATION_FILE",
@@ -248,6 +250,8 @@ def target_natural_frequency(peak_hz: float, damping_ratio: float, sprung_fracti
     >>> round(5.5 / target_natural_frequency(5.5, 0.475, 1.0), 4)   # r of the peak, one dof
     0.8647
     """
+    import scipy.optimize  # only for the target, not for building the calibrated model
+
     result = scipy.optimize.minimize_scalar(
         lambda r: -abs(_shape(r, damping_ratio, sprung_fraction)),
         bounds=(0.05, 1.0),
@@ -329,6 +333,8 @@ def fit_calibration(*, calibration: Calibration | None = None) -> FitResult:
     >>> result.success, round(result.parameters["damping_ratio"], 4), round(result.parameters["elastic_modulus"] / 1e6, 2)
     (True, 0.4744, 10.41)
     """
+    from biodyn_ctrl.studies.fitting import fit  # the fit's machinery only where a fit runs
+
     data = calibration_data() if calibration is None else calibration
     target = calibration_target(data.freqs_hz, calibration=data)
     return fit(
@@ -341,10 +347,9 @@ def fit_calibration(*, calibration: Calibration | None = None) -> FitResult:
 
 
 def _data_sets(data: Calibration) -> dict:
-    from biodyn_ctrl.studies.published_data import measured_data
+    from biodyn_ctrl.studies.published_data import _entry  # the catalogue's entries, without pandas
 
-    table = measured_data().set_index("name")
-    return {key: table.loc[name] for key, name in data.data_sets.items()}
+    return {key: _entry(name) for key, name in data.data_sets.items()}
 
 
 def _citation(data: Calibration) -> str:

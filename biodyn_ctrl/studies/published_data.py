@@ -34,11 +34,13 @@ from __future__ import annotations
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
-
-import pandas as pd
+from typing import TYPE_CHECKING
 
 from biodyn_ctrl.errors import BiodynError, InputFileError
 from biodyn_ctrl.mapping_files import number, read_mapping
+
+if TYPE_CHECKING:  # pandas only for the tables: reading a data set's source needs none of it
+    import pandas as pd
 
 __all__ = [
     "MEASURED_DIR",
@@ -236,6 +238,8 @@ def measured_data() -> pd.DataFrame:
     >>> table.set_index("name").loc["garg_ross_1976_standing", "posture"]
     'standing'
     """
+    import pandas as pd
+
     return pd.DataFrame(
         [{column: entry.get(column, "") for column in MEASURED_COLUMNS} for entry in _catalogue()],
         columns=list(MEASURED_COLUMNS),
@@ -257,6 +261,8 @@ def measured_summary(name: str) -> pd.DataFrame:
     >>> table["value"].tolist(), table["unit"].iloc[0]
     ([2.0, 6.0, 20.0], 'Hz')
     """
+    import pandas as pd
+
     entry = _entry(name)
     if entry["kind"] != "summary":
         raise BiodynError("name", name, f"is a measured curve, not a summary; read {entry['path']}")
