@@ -121,7 +121,6 @@ def compute(options):
     ([0.0, 2.0, 4.0], ('x_head',), ('F_feet',))
     """
     from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
-    from biodyn_ctrl.dynamics.frequency_domain.responses import frequency_response
 
     if options.quantity and options.excitation == "force":
         raise BiodynError(
@@ -137,6 +136,8 @@ def compute(options):
         raise BiodynError("--to", options.to[0], "applies to --quantity transmissibility only")
     check_excitation(options)  # a_base with force excitation, a force with base: refused
     inputs, outputs = common.chosen_signals(options)  # outputs None: the library's default, every segment
+    from biodyn_ctrl.dynamics.frequency_domain.responses import frequency_response  # after the checks: python-control
+
     frf = frequency_response(
         model,
         freqs,

@@ -29,7 +29,6 @@ import numpy as np
 
 from biodyn_ctrl.body.elements import is_model
 from biodyn_ctrl.dynamics.frequency_domain.solve import mode_band_rad_s, refine_at_poles
-from biodyn_ctrl.dynamics.systems import as_system, to_statespace
 from biodyn_ctrl.errors import BiodynError
 from biodyn_ctrl.validation import MAX_FREQUENCIES, finite_number, frequencies_hz, frequency_count
 
@@ -111,6 +110,8 @@ def _as_list(resolve) -> list:
 
 def _state_matrix(item) -> np.ndarray:
     """The state matrix of a model (its poles do not depend on the excitation; force needs no ground) or a system."""
+    from biodyn_ctrl.dynamics.systems import as_system, to_statespace  # python-control only to resolve poles
+
     system = to_statespace(item, "force") if is_model(item) else as_system(item, field="resolve")
     return np.asarray(system.A, dtype=float)
 

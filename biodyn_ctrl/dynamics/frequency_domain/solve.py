@@ -24,12 +24,15 @@ says where a value's bound is at most :data:`RESOLVED_RTOL` (1e-3) of it: data, 
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
 import scipy.linalg
 
 from biodyn_ctrl.validation import WHOLE_BODY_BAND_HZ
+
+if TYPE_CHECKING:  # the systems come built; this module needs only their matrices
+    import control
 
 __all__ = [
     "WHOLE_BODY_BAND_HZ",
@@ -150,6 +153,7 @@ def scaled_realisation(system: control.StateSpace) -> tuple[np.ndarray, np.ndarr
 
     Examples
     --------
+    >>> import control
     >>> sys = control.ss([[0.0, 1.0], [-400.0, -2.0]], [[0.0], [1.0]], [[1.0, 0.0]], [[0.0]])
     >>> As, Bs, Cs, D, omega0 = scaled_realisation(sys)
     >>> round(omega0, 9), bool(np.allclose(np.abs(np.linalg.eigvals(As)), 1.0))
@@ -194,6 +198,7 @@ def ss_response(system: control.StateSpace, omega, *, error_bound: bool = False)
 
     Examples
     --------
+    >>> import control
     >>> sys = control.ss([[-2.0]], [[1.0]], [[1.0]], [[0.0]])
     >>> complex(np.round(ss_response(sys, [2.0])[0, 0, 0], 12))
     (0.25-0.25j)

@@ -1,0 +1,99 @@
+"""Start-up imports what the work needs (issue 19): python-control and Matplotlib only where they are used.
+
+Each check runs in a fresh interpreter and reads ``sys.modules`` after every step, so the first step that
+pulls in a heavy module is named. The last steps build a state space and draw a figure: there the modules
+must be present, so the check can fail.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+
+HEAVY = ("control", "matplotlib")
+
+SCRIPT = textwrap.dedent(
+    """
+    import sys, json
+    steps = json.loads(sys.argv[1])
+    seen = {}
+    for name, code in steps:
+        try:
+            exec(code, {})
+        except SystemExit:
+            pass
+        seen[name] = [m for m in HEAVY if m in sys.modules]
+    print(json.dumps(seen))
+    """
+).replace("HEAVY", repr(HEAVY))
+
+
+def _run(steps: list[tuple[str, str]]) -> dict[str, list[str]]:
+    import json
+
+    result = subprocess.run(
+        [sys.executable, "-c", SCRIPT, json.dumps(steps)], capture_output=True, text=True, check=False, timeout=120
+    )
+    assert result.returncode == 0, result.stderr
+    return json.loads(result.stdout.strip().splitlines()[-1])
+
+
+@pytest.fixture(scope="module")
+def record(tmp_path_factory):
+    """A short three-axis seat record (CSV, m/s^2) and a malformed one."""
+    folder = tmp_path_factory.mktemp("records")
+    t = np.arange(0.0, 20.0, 1 / 500)
+    rng = np.random.default_rng(0)
+    good = folder / "seat.csv"
+    with good.open("w") as handle:
+        handle.write("time (s),a_x (m/s^2),a_y (m/s^2),a_z (m/s^2)\n")
+        np.savetxt(handle, np.column_stack([t, rng.normal(0, 0.3, (t.size, 3))]), delimiter=",", fmt="%.6g")
+    bad = folder / "bad.csv"
+    bad.write_text("time (s),a_z (m/s^2)\n0,1\nfoo,bar\n")
+    return folder
+
+
+def test_models_modes_exposure_and_file_errors_need_neither_control_nor_matplotlib(record):
+    model_file = record / "model.yaml"
+    cli = "from biodyn_ctrl.cli import main; main({!r})"
+    steps = [
+        ("import", "import biodyn_ctrl"),
+        ("standing_model", "import biodyn_ctrl as bd; bd.standing_model()"),
+        ("thesis_model", "import biodyn_ctrl as bd; bd.thesis_model()"),
+        ("calibrated_model", "import biodyn_ctrl as bd; bd.calibrated_model()"),
+        ("LumpedModel", "import biodyn_ctrl as bd; bd.LumpedModel({'m': 1.0}, [('m', 'ground', 100.0)])"),
+        (
+            "model file",
+            "import biodyn_ctrl as bd; from biodyn_ctrl.body.model_files import write_model; "
+            f"write_model(bd.standing_model(), {str(model_file)!r}); bd.LumpedModel.from_file({str(model_file)!r})",
+        ),
+        ("natural_frequencies", "import biodyn_ctrl as bd; bd.natural_frequencies(bd.standing_model())"),
+        ("mode shapes", "import biodyn_ctrl as bd; bd.normal_modes(bd.standing_model()).shapes"),
+        ("read_signal", f"import biodyn_ctrl as bd; bd.read_signal({str(record / 'seat.csv')!r})"),
+        ("evaluate", "import numpy as np, biodyn_ctrl as bd; bd.evaluate(np.sin(np.arange(5000) / 50.0), 500.0, 'Wk')"),
+        (
+            "evaluate_axes and daily_exposure",
+            "import biodyn_ctrl as bd; s = bd.read_signal({!r}); "
+            "e = bd.evaluate_axes({{a: s.column('a_' + a) for a in 'xyz'}}, s.fs); bd.daily_exposure([(e, 3600.0)])".format(
+                str(record / "seat.csv")
+            ),
+        ),
+        ("cli exposure: missing file", cli.format(["exposure", str(record / "nosuch.csv"), "--duration", "1h"])),
+        ("cli exposure: malformed file", cli.format(["exposure", str(record / "bad.csv"), "--duration", "1h"])),
+        ("cli exposure: a record", cli.format(["exposure", str(record / "seat.csv"), "--duration", "1h"])),
+        ("cli modes: missing model file", cli.format(["modes", "--model", str(record / "nosuch.yaml")])),
+        ("cli frf: a grid too large", cli.format(["frf", "--thesis", "--step", "1e-300"])),
+        ("cli tables: bad choice", cli.format(["tables", "--table", "9.9"])),
+        ("cli population: bad count", cli.format(["population", "--n", "0"])),
+        ("state space", "import biodyn_ctrl as bd; bd.standing_model().to_statespace()"),
+        ("figure", "import biodyn_ctrl as bd; bd.bode(bd.thesis_model(), inputs='F_feet', outputs='a_head')"),
+    ]
+    seen = _run(steps)
+    light = [name for name, _ in steps[:-2]]
+    assert {name: seen[name] for name in light} == {name: [] for name in light}
+    assert "control" in seen["state space"]  # the check can fail: building a state space imports it
+    assert seen["figure"] == list(HEAVY)  # and drawing a figure imports Matplotlib
