@@ -227,8 +227,12 @@ def test_no_fit_at_run_time(monkeypatch):
     def refuse(*args, **kwargs):
         raise AssertionError("calibrated_model() must read the stored values, not fit")
 
-    monkeypatch.setattr(cal, "fit", refuse)
+    import biodyn_ctrl.studies.fitting
+
+    monkeypatch.setattr(biodyn_ctrl.studies.fitting, "fit", refuse)  # the fit calibration.py would import
     assert calibrated_model().n == 15
+    with pytest.raises(AssertionError, match="must read the stored values"):  # the patch is the one it uses
+        cal.fit_calibration()
 
 
 def test_the_library_and_the_command_line_know_it(capsys):
