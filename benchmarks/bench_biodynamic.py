@@ -18,7 +18,7 @@ import control
 import numpy as np
 from bench_frequency import best_time  # the same timing helper (the script's directory is on sys.path)
 
-from biodyn_ctrl import standing_model, transmissibility
+from biodyn_ctrl import apparent_mass, standing_model, transmissibility
 from biodyn_ctrl.dynamics.frequency_domain.responses import statespace_response
 from biodyn_ctrl.dynamics.systems import to_statespace
 
@@ -54,6 +54,28 @@ def main(argv=None) -> None:
                     f"{state / ours:>10.2f}x {ctrl / ours:>7.2f}x  {pointwise:>14.1e} {normwise:>13.1e}"
                 )
     print("ratios: the alternative's time over ours (above 1: ours is faster)")
+    goal_19(body, args.repeat)
+
+
+def goal_19(body, repeat: int) -> None:
+    """Issue 19: the named responses at 10^4 points against control.frequency_response (goal >= 10x)."""
+    f = np.geomspace(0.5, 80.0, 10000)
+    cases = {
+        "apparent_mass (F_base)": (lambda: apparent_mass(body, f), ["F_base"]),
+        "transmissibility, every segment": (
+            lambda: transmissibility(body, f, to=list(body.dofs)),
+            [f"a_{s}" for s in body.dofs],
+        ),
+    }
+    print(f"issue 19 goal: named responses, 10^4 points 0.5-80 Hz, best of {repeat}")
+    for name, (ours, outputs) in cases.items():
+        system = to_statespace(body, "base", outputs=outputs)
+        mine, result = best_time(ours, repeat)
+        ctrl, _ = best_time(lambda system=system: control.frequency_response(system, 2 * np.pi * f), repeat)
+        print(
+            f"  {name:<32} {mine * 1e3:7.1f} ms; control.frequency_response {ctrl * 1e3:7.1f} ms: "
+            f"{ctrl / mine:5.1f}x (goal >= 10); route {result.method!r}"
+        )
 
 
 if __name__ == "__main__":

@@ -1,16 +1,17 @@
-"""Issue 12 goal 1: the modal frequency response against control.frequency_response.
+"""Issues 12 and 19: the default frequency route against control.frequency_response.
 
-Run as ``python benchmarks/bench_frequency.py [--points 10000] [--repeat 5]``.
+Run as ``python benchmarks/bench_frequency.py [--points 10000] [--repeat 5] [--band 0.1 40]``.
 
-The case: the thesis's published 15-mass model (30 states) with its four force-group inputs
-(F_feet, F_hands, F_right_hand, F_left_hand) and all 45 outputs (x_, v_, a_ of every segment),
-on ``--points`` log-spaced frequencies from 0.1 to 1000 Hz. Every route is timed in this run
-(best of ``--repeat``) and compared with an independent complex solve of
-``(K − ω²M + jωC) X = F`` (``v = jωX``, ``a = −ω²X``): the error printed is normwise, the
-largest error of each channel relative to that channel's largest value, worst channel.
-Goal: ``statespace_response`` (the modal route) at least 25x faster than
-control.frequency_response, with at most 1e-8 error. Not a test: timings depend on the
-machine and its load; the ratios are measured side by side.
+The case of issue 19: the thesis's published 15-mass model (30 states) with its four force-group
+inputs (F_feet, F_hands, F_right_hand, F_left_hand) and all 45 outputs (x_, v_, a_ of every
+segment), on ``--points`` log-spaced frequencies from 0.1 to 40 Hz (``--band 0.1 1000``: far
+above the modes too). Every route is timed in this run (best of ``--repeat``, wall and CPU time)
+and compared with an independent complex solve of ``(K − ω²M + jωC) X = F`` (``v = jωX``,
+``a = −ω²X``): normwise (each channel's largest error relative to its largest value, worst
+channel) and pointwise (each value relative to itself). Goal of issue 19: the default route
+(``algorithm="auto"``) at least 25x faster than control.frequency_response with every value
+within 1e-8 of itself. Not a test: timings depend on the machine and its load; the ratios are
+measured side by side.
 """
 
 from __future__ import annotations
@@ -36,6 +37,16 @@ def best_time(function, repeat: int) -> tuple[float, object]:
         result = function()
         times.append(time.perf_counter() - start)
     return min(times), result
+
+
+def best_cpu(function, repeat: int) -> float:
+    """Best CPU time of this process in s over ``repeat`` calls (steadier than wall time on a busy machine)."""
+    times = []
+    for _ in range(repeat):
+        start = time.process_time()
+        function()
+        times.append(time.process_time() - start)
+    return min(times)
 
 
 def complex_solve(model, omega: np.ndarray) -> np.ndarray:
@@ -65,9 +76,9 @@ def main(argv=None) -> None:
         "--band",
         type=float,
         nargs=2,
-        default=(0.1, 1000.0),
+        default=(0.1, 40.0),
         metavar=("FMIN", "FMAX"),
-        help="frequency band in Hz (default 0.1 1000, the issue's case; 0.5 80 is the whole-body band)",
+        help="frequency band in Hz (default 0.1 40, the case of issue 19; 0.1 1000 reaches far above the modes)",
     )
     args = parser.parse_args(argv)
 
@@ -93,22 +104,26 @@ def main(argv=None) -> None:
         "matrix inverse eq. 6.4, batched": lambda: matrix_inverse_response(model, freqs, INPUTS, outputs=outputs),
         "control.frequency_response": python_control,
     }
-    times, errors, points, methods = {}, {}, {}, {}
+    times, cpu, errors, points, methods = {}, {}, {}, {}, {}
     for name, function in runs.items():
         times[name], result = best_time(function, 1 if name.startswith("control") else args.repeat)
         if name.startswith("control"):  # slow: fewer repetitions, but still the best of them
             times[name] = min(times[name], best_time(function, max(1, args.repeat // 2))[0])
+        cpu[name] = best_cpu(function, max(1, args.repeat // 2) if name.startswith("control") else args.repeat)
         values = getattr(result, "response", result)
         methods[name] = getattr(result, "method", "")
         errors[name] = normwise(values, reference)
         points[name] = pointwise(values, reference)
-    baseline = times["control.frequency_response"]
+    baseline, baseline_cpu = times["control.frequency_response"], cpu["control.frequency_response"]
     width = max(map(len, runs))
-    print(f"{'route':<{width}}  {'time (ms)':>10}  {'control / it':>12}  {'normwise':>9}  {'pointwise':>9}")
+    print(
+        f"{'route':<{width}}  {'wall (ms)':>10}  {'control / it':>12}  {'CPU (ms)':>9}  {'control / it':>12}"
+        f"  {'normwise':>9}  {'pointwise':>9}"
+    )
     for name in runs:
         print(
-            f"{name:<{width}}  {1e3 * times[name]:>10.2f}  {baseline / times[name]:>12.1f}  {errors[name]:>9.1e}"
-            f"  {points[name]:>9.1e}"
+            f"{name:<{width}}  {1e3 * times[name]:>10.2f}  {baseline / times[name]:>12.1f}  {1e3 * cpu[name]:>9.2f}"
+            f"  {baseline_cpu / cpu[name]:>12.1f}  {errors[name]:>9.1e}  {points[name]:>9.1e}"
         )
     print("normwise: error relative to each channel's largest value; pointwise: relative to each value")
     fast = "statespace_response, modal"
@@ -118,8 +133,9 @@ def main(argv=None) -> None:
     )
     ours = "statespace_response (auto)"
     print(
-        f"default route: {baseline / times[ours]:.1f}x faster, every value within {points[ours]:.1e} of itself; "
-        f"route {methods[ours]!r}"
+        f"issue 19 goal 1 (default route): {baseline / times[ours]:.1f}x faster in wall time, "
+        f"{baseline_cpu / cpu[ours]:.1f}x in CPU time (goal >= 25); every value within {points[ours]:.1e} of "
+        f"itself, normwise {errors[ours]:.1e} (goal <= 1e-8); route {methods[ours]!r}"
     )
 
 

@@ -234,10 +234,9 @@ def _overrides(
     return weightings, k
 
 
-def _evaluate(task: TaskSpec, options, posture: str, default_map) -> _Evaluated:
+def _evaluate(task: TaskSpec, signal, options, posture: str, default_map) -> _Evaluated:
     from biodyn_ctrl.exposure.axes import evaluate_axes
 
-    signal = _read(task, options)
     columns, left_out = task_axes(signal, task, default_map, weighting=options.weighting, column=options.column)
     weightings = k = None
     if options.weighting is not None:
@@ -264,15 +263,19 @@ def _evaluate(task: TaskSpec, options, posture: str, default_map) -> _Evaluated:
 
 def run(options) -> int:
     """Evaluate the file(s); print text or JSON, optionally write the report. Returns 0."""
-    from biodyn_ctrl.exposure.daily import daily_exposure
     from biodyn_ctrl.exposure.records.axis_columns import parse_axis_map
 
     posture = _check_options(options)
     tasks = parse_tasks(options.files, options.duration)
     default_map = parse_axis_map(options.axes, "--axes")
+    signals = [_read(task, options) for task in tasks]  # every file read (or refused) before the evaluation
+    from biodyn_ctrl.exposure.daily import daily_exposure  # the filters (scipy.signal) only for a good record
+
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the notes of each evaluation say what was done
-        results = [_evaluate(task, options, posture, default_map) for task in tasks]
+        results = [
+            _evaluate(task, signal, options, posture, default_map) for task, signal in zip(tasks, signals, strict=True)
+        ]
     several = len(results) > 1
     day = None
     if several:
