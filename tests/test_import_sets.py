@@ -10,11 +10,13 @@ from __future__ import annotations
 import subprocess
 import sys
 import textwrap
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 HEAVY = ("control", "matplotlib")
+DATA = Path(__file__).parent / "data"
 
 SCRIPT = textwrap.dedent(
     """
@@ -59,6 +61,7 @@ def record(tmp_path_factory):
 
 def test_models_modes_exposure_and_file_errors_need_neither_control_nor_matplotlib(record):
     model_file = record / "model.yaml"
+    png = str(record / "b.png")
     cli = "from biodyn_ctrl.cli import main; main({!r})"
     steps = [
         ("import", "import biodyn_ctrl"),
@@ -87,6 +90,15 @@ def test_models_modes_exposure_and_file_errors_need_neither_control_nor_matplotl
         ("cli exposure: a record", cli.format(["exposure", str(record / "seat.csv"), "--duration", "1h"])),
         ("cli modes: missing model file", cli.format(["modes", "--model", str(record / "nosuch.yaml")])),
         ("cli frf: a grid too large", cli.format(["frf", "--thesis", "--step", "1e-300"])),
+        ("cli frf: bad subject file", cli.format(["frf", "--subject", str(DATA / "subject_unit_mapping.yaml")])),
+        ("cli bode: a grid too large", cli.format(["bode", "--thesis", "--points", "100000000", "--out", png])),
+        ("cli bode: missing model file", cli.format(["bode", "--model", str(record / "nosuch.yaml"), "--out", png])),
+        (
+            "cli export-tf: a grid too large",
+            cli.format(["export-tf", "--thesis", "--points", "100000000", "--out", str(record / "t.csv")]),
+        ),
+        ("cli simulate: missing record", cli.format(["simulate", str(record / "nosuch.csv")])),
+        ("cli simulate: malformed record", cli.format(["simulate", str(record / "bad.csv")])),
         ("cli tables: bad choice", cli.format(["tables", "--table", "9.9"])),
         ("cli population: bad count", cli.format(["population", "--n", "0"])),
         ("state space", "import biodyn_ctrl as bd; bd.standing_model().to_statespace()"),

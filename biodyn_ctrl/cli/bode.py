@@ -73,7 +73,6 @@ def run(options) -> int:
         :func:`biodyn_ctrl.cli.main` turns into one line on stderr and status 2.
     """
     from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
-    from biodyn_ctrl.plots.frequency_plots import bode
 
     check_band(options)
     check_excitation(options)  # a_base with force excitation, a force with base: refused
@@ -81,6 +80,8 @@ def run(options) -> int:
     model = common.load_model(options)  # looked up at call time, so tests can substitute a model
     # the log grid, plus points that resolve light peaks
     freqs = frequency_grid(options.fmin, options.fmax, points=options.points, resolve=model)
+    from biodyn_ctrl.plots.frequency_plots import bode  # Matplotlib and python-control after the checks
+
     bode(
         model,
         inputs,

@@ -70,8 +70,6 @@ def run(options) -> int:
         0; bad input raises :class:`~biodyn_ctrl.errors.BiodynError`, which
         :func:`biodyn_ctrl.cli.main` turns into one line on stderr and status 2.
     """
-    from biodyn_ctrl.dynamics.files.tf_files import export
-    from biodyn_ctrl.dynamics.frequency_domain.channels import CoefficientPrecisionWarning
     from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
 
     fmt = output_format(
@@ -91,6 +89,11 @@ def run(options) -> int:
     check_excitation(options)  # a_base with force excitation, a force with base: refused
     inputs, outputs = common.chosen_signals(options, ["a_head"])
     model = common.load_model(options)  # looked up at call time, so tests can substitute a model
+    if fmt == "csv":  # the grid's own checks (size, range) before python-control builds the state space
+        frequency_grid(options.fmin, options.fmax, points=options.points)
+    from biodyn_ctrl.dynamics.files.tf_files import export
+    from biodyn_ctrl.dynamics.frequency_domain.channels import CoefficientPrecisionWarning
+
     system = model.to_statespace(excitation=options.excitation, inputs=inputs)
     if fmt == "csv":  # the log grid, plus points that resolve light peaks
         grid_hz = {"freqs_hz": frequency_grid(options.fmin, options.fmax, points=options.points, resolve=system)}

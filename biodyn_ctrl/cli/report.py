@@ -57,6 +57,9 @@ def run(options) -> int:
         directory :class:`OSError`), which :func:`biodyn_ctrl.cli.main` turns into one line on
         stderr and exit status 2.
     """
+    from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
+
+    frequency_grid(options.fmin, options.fmax, options.step)  # the grid's checks before the report's imports
     from biodyn_ctrl.reproduction.report import build_report
 
     started = time.perf_counter()

@@ -177,14 +177,15 @@ def run(options) -> int:
     if options.block_size <= 0:
         raise BiodynError("--block-size", options.block_size, "must be a positive number of samples, e.g. 65536")
 
+    from biodyn_ctrl.exposure.records.signal_files import read_signal
+
+    signal = read_signal(options.file)  # a missing or malformed record refused before python-control is imported
+    model = common.load_model(options)  # looked up at call time, so tests can substitute a model
     from biodyn_ctrl.dynamics.time_domain.residualisation import ResidualisationWarning
     from biodyn_ctrl.dynamics.time_domain.streaming import ExposureReducer, ResponseWriter, simulate_blocks, stream
     from biodyn_ctrl.exposure.assessment import assess_metrics
-    from biodyn_ctrl.exposure.records.signal_files import read_signal
 
     writer = ResponseWriter(options.out) if options.out is not None else None  # refused before any long work
-    signal = read_signal(options.file)
-    model = common.load_model(options)  # looked up at call time, so tests can substitute a model
     outputs = options.output or [f"a_{dof}" for dof in model.dofs]
     evaluated = None if daily is None else _acceleration_outputs(outputs, options.weighting)
     with warnings.catch_warnings(record=True) as notes:

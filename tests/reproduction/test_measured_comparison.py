@@ -102,15 +102,18 @@ def test_curves_are_the_named_responses(compared):
     model, curve = models["calibrated"], curves["calibrated"]
     f = curve.index.to_numpy()[::50]
     np.testing.assert_allclose(
-        curve[mc.CURVE_COLUMNS[0]].to_numpy()[::50], np.abs(bd.apparent_mass(model, f).complex("F_base")), rtol=1e-12
-    )
+        curve[mc.CURVE_COLUMNS[0]].to_numpy()[::50], np.abs(bd.apparent_mass(model, f).complex("F_base")), rtol=1e-8
+    )  # the default route's promise, each value to 1e-8 of itself (the full grid and these points are two runs)
     np.testing.assert_allclose(
         curve[mc.CURVE_COLUMNS[2]].to_numpy()[::50],
         bd.transmissibility(model, f, to="head").amplitude("a_head"),
-        rtol=1e-12,
+        rtol=1e-8,
     )
     power = bd.absorbed_power(model, f).complex("P_absorbed").real / model.total_mass
-    np.testing.assert_allclose(curve[mc.CURVE_COLUMNS[3]].to_numpy()[::50], power, rtol=1e-12)
+    # P = −Im(M)/ω: the default route holds M to 1e-8 of |M| (on the full grid and on these few points alike),
+    # so P to 1e-8 |M|/ω -- relative to P itself more where Im(M) is small beside |M| (low frequencies)
+    scale = np.abs(bd.apparent_mass(model, f).complex("F_base")) / (2 * np.pi * f) / model.total_mass
+    assert np.all(np.abs(curve[mc.CURVE_COLUMNS[3]].to_numpy()[::50] - power) <= 1e-8 * scale)
     # the sharp peaks of the nearly undamped model are resolved: its curve reaches the true peak height
     standing = curves["standing"][mc.CURVE_COLUMNS[0]]
     assert standing.max() == pytest.approx(mc.comparison_table({"standing": models["standing"]}).iloc[0, 3], rel=0.01)

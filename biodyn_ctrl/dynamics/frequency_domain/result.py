@@ -73,7 +73,11 @@ class FrequencyResponse:
         expected = (len(self.freqs_hz), len(self.outputs), len(self.inputs))
         if self.response.shape != expected:
             raise BiodynError("response", self.response.shape, f"shape must be {expected} (freqs, outputs, inputs)")
-        finite = np.isfinite(self.response).reshape(len(self.freqs_hz), -1).all(axis=1)
+        # one sum is finite exactly when every value is (an inf or NaN makes it inf or NaN; only an
+        # overflow of the sum itself is a false alarm, which the test per frequency then clears)
+        finite = np.ones(len(self.freqs_hz), bool)
+        if not np.isfinite(self.response.sum()):
+            finite = np.isfinite(self.response).reshape(len(self.freqs_hz), -1).all(axis=1)
         if not finite.all():  # an overflow, never a value: refuse it rather than hand on NaN
             raise BiodynError(
                 "freqs_hz",
