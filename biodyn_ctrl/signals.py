@@ -23,12 +23,15 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 
 from biodyn_ctrl.errors import BiodynError, InputFileError, did_you_mean
 from biodyn_ctrl.validation import sample_rate
+
+if TYPE_CHECKING:  # pandas is imported where a Signal is made: a file refused before needs none of it
+    import pandas as pd
 
 __all__ = [
     "TIME_RTOL",
@@ -271,6 +274,8 @@ def from_array(samples, fs: float, names=None, units=None, t0: float = 0.0) -> S
         si, factor = _si(unit, name, "<array>")
         columns[name] = x[:, i] * factor
         si_units[name] = si
+    import pandas as pd
+
     return Signal(fs=rate, data=pd.DataFrame(columns), units=si_units, t0=float(t0))
 
 
@@ -392,4 +397,6 @@ def from_columns(columns, where: str, fs: float | None = None, units: dict | Non
         si_units[name] = si
     if not data:
         raise InputFileError(where, "columns", labels, "no signal column beside the time column")
+    import pandas as pd
+
     return Signal(fs=rate, data=pd.DataFrame(data), units=si_units, t0=t0, source=where)

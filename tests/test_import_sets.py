@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-HEAVY = ("control", "matplotlib")
+HEAVY = ("control", "matplotlib", "pandas", "scipy.signal")
 DATA = Path(__file__).parent / "data"
 
 SCRIPT = textwrap.dedent(
@@ -106,6 +106,25 @@ def test_models_modes_exposure_and_file_errors_need_neither_control_nor_matplotl
     ]
     seen = _run(steps)
     light = [name for name, _ in steps[:-2]]
-    assert {name: seen[name] for name in light} == {name: [] for name in light}
+    heavy = {name: [m for m in seen[name] if m in ("control", "matplotlib")] for name in light}
+    assert heavy == {name: [] for name in light}
     assert "control" in seen["state space"]  # the check can fail: building a state space imports it
-    assert seen["figure"] == list(HEAVY)  # and drawing a figure imports Matplotlib
+    assert "matplotlib" in seen["figure"]  # and drawing a figure imports Matplotlib
+
+
+def test_a_missing_file_is_refused_on_numpy_alone(record):
+    """A command given a file that does not exist says so before pandas, scipy.signal or python-control load."""
+    cli = "from biodyn_ctrl.cli import main; main({!r})"
+    steps = [
+        ("exposure", cli.format(["exposure", str(record / "nosuch.csv"), "--duration", "1h"])),
+        ("simulate", cli.format(["simulate", str(record / "nosuch.csv")])),
+        ("modes", cli.format(["modes", "--model", str(record / "nosuch.yaml")])),
+        ("a record read", f"import biodyn_ctrl as bd; bd.read_signal({str(record / 'seat.csv')!r})"),
+    ]
+    seen = _run(steps)
+    assert {name: seen[name] for name in ("exposure", "simulate", "modes")} == {
+        "exposure": [],
+        "simulate": [],
+        "modes": [],
+    }
+    assert "pandas" in seen["a record read"]  # the check can fail: reading a CSV record imports pandas

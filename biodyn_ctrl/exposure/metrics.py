@@ -32,7 +32,6 @@ from dataclasses import asdict, dataclass
 from typing import ClassVar
 
 import numpy as np
-import scipy.signal
 
 from biodyn_ctrl.errors import BiodynError
 from biodyn_ctrl.exposure.scaled_sums import check_finite_metrics, scaled_fourth_powers, scaled_fourth_root
@@ -237,6 +236,8 @@ def running_rms(a_w, fs: float, tau: float = 1.0, method: str = "linear") -> np.
         return np.sqrt(np.maximum(c[n:] - c[:-n], 0.0) / n)
     if method == "exponential":
         e = math.exp(-1.0 / (tau * rate))
+        import scipy.signal  # here, not at import: reading a record and its errors need no filters
+
         return np.sqrt(np.maximum(scipy.signal.lfilter([1.0 - e], [1.0, -e], x * x), 0.0))
     raise BiodynError("method", method, "choose 'linear' or 'exponential'")
 

@@ -28,7 +28,6 @@ from importlib import resources
 from typing import TYPE_CHECKING
 
 import numpy as np
-import scipy.signal
 import yaml
 
 from biodyn_ctrl.errors import BiodynError
@@ -445,6 +444,7 @@ def digital_weighting(name: str, fs: float, band_limiting: bool = True) -> np.nd
     >>> sos = digital_weighting("Wk", 1000.0)
     >>> sos.shape
     (4, 6)
+    >>> import scipy.signal
     >>> _, h = scipy.signal.sosfreqz(sos, worN=[6.309573], fs=1000.0)
     >>> round(float(abs(h[0])), 2)
     1.05
@@ -525,4 +525,6 @@ def apply_weighting(signal, fs: float, name: str, band_limiting: bool = True, ax
         raise BiodynError(
             "axis", axis, f"must be the time axis of the signal, an integer from {-x.ndim} to {x.ndim - 1}"
         )
+    import scipy.signal  # here, not at import: the names and tables of the weightings need no filters
+
     return scipy.signal.sosfilt(sos, x, axis=axis)

@@ -33,12 +33,15 @@ from __future__ import annotations
 import importlib
 import re
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 
 from biodyn_ctrl.errors import BiodynError, InputFileError
 from biodyn_ctrl.signals import UNITS, Signal, from_columns, split_label
+
+if TYPE_CHECKING:  # pandas is imported by the readers: a missing file is refused without it
+    import pandas as pd
 
 __all__ = [
     "SUFFIXES",
@@ -215,6 +218,8 @@ def read_signal(path, *, fs: float | None = None, calibration=None, names=None, 
 
 def _numbers(frame: pd.DataFrame, where: str, offset: int = 2) -> dict:
     """Each column of a table of strings as finite floats, or a message naming the cell."""
+    import pandas as pd
+
     values = {}
     for label in frame.columns:
         cells = frame[label].astype(str).str.strip()
@@ -307,6 +312,8 @@ def read_csv(path, *, fs: float | None = None, unit: str | None = None) -> Signa
 
 
 def _csv_frame(path: Path, where: str, header) -> pd.DataFrame:
+    import pandas as pd
+
     try:
         return pd.read_csv(
             path,
@@ -359,6 +366,8 @@ def read_parquet(path, *, fs: float | None = None, unit: str | None = None) -> S
     path, where = _existing(path)
     unit = _unit(unit)
     _optional("pyarrow", "Parquet", where)
+    import pandas as pd
+
     try:
         frame = pd.read_parquet(path)
     except Exception as exc:  # pyarrow raises its own errors for broken files
