@@ -17,6 +17,7 @@ measured side by side.
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import time
 
 import control
@@ -90,6 +91,11 @@ def main(argv=None) -> None:
     print(
         f"{model.name}: {system.nstates} states, {system.ninputs} inputs x {system.noutputs} outputs, "
         f"{args.points} frequencies {args.band[0]:g}-{args.band[1]:g} Hz; best of {args.repeat}"
+    )
+    threads = importlib.util.find_spec("threadpoolctl") is not None
+    print(
+        "the default route's matrix products on "
+        + ("one BLAS thread (threadpoolctl)" if threads else "BLAS's default threads (threadpoolctl not installed)")
     )
 
     def python_control():
