@@ -25,14 +25,16 @@ import functools
 import math
 from dataclasses import dataclass
 from importlib import resources
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
-import scipy.signal
 import yaml
 
 from biodyn_ctrl.errors import BiodynError
 from biodyn_ctrl.validation import real_array, sample_rate
+
+if TYPE_CHECKING:  # python-control is imported only where a weighting becomes a state space
+    import control
 
 __all__ = [
     "WEIGHTING_NAMES",
@@ -249,6 +251,8 @@ def weighting(
     >>> round(float(abs(Wk(2j * np.pi * 6.309573))), 3)  # ISO 8041-1 Table B.8: 1.054
     1.054
     """
+    import control  # here, not at import: evaluating exposure needs no python-control
+
     sections = analog_sections(name, band_limiting)
     A = np.zeros((0, 0))
     B = np.zeros((0, 1))
@@ -440,6 +444,7 @@ def digital_weighting(name: str, fs: float, band_limiting: bool = True) -> np.nd
     >>> sos = digital_weighting("Wk", 1000.0)
     >>> sos.shape
     (4, 6)
+    >>> import scipy.signal
     >>> _, h = scipy.signal.sosfreqz(sos, worN=[6.309573], fs=1000.0)
     >>> round(float(abs(h[0])), 2)
     1.05
@@ -520,4 +525,6 @@ def apply_weighting(signal, fs: float, name: str, band_limiting: bool = True, ax
         raise BiodynError(
             "axis", axis, f"must be the time axis of the signal, an integer from {-x.ndim} to {x.ndim - 1}"
         )
+    import scipy.signal  # here, not at import: the names and tables of the weightings need no filters
+
     return scipy.signal.sosfilt(sos, x, axis=axis)

@@ -36,11 +36,9 @@ from importlib import resources
 from pathlib import Path
 
 import numpy as np
-import scipy.optimize
 
 from biodyn_ctrl.body.standing import THESIS_CITATION, StandingModel, standing_model
 from biodyn_ctrl.body.tissue_damping import with_group_damping
-from biodyn_ctrl.dynamics.frequency_domain.biodynamic import apparent_mass
 from biodyn_ctrl.errors import BiodynError, InputFileError
 from biodyn_ctrl.mapping_files import number, read_mapping
 from biodyn_ctrl.studies.seated_calibration import (
@@ -235,6 +233,10 @@ def apparent_mass_peak(model, search_hz) -> tuple[float, float]:
     The grid's maximum is refined by bounded golden-section search between its neighbours.
     """
     grid = np.asarray(search_hz, dtype=float)
+    import scipy.optimize  # the fit's machinery only where a peak is searched, not to build the body
+
+    from biodyn_ctrl.dynamics.frequency_domain.biodynamic import apparent_mass
+
     values = apparent_mass(model, grid).amplitude("F_base")
     i = int(np.argmax(values))
     low, high = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
@@ -304,6 +306,8 @@ def fit_standing_calibration(*, calibration: StandingCalibration | None = None) 
         return apparent_mass_peak(standing_body(10.0**log_factor, **data.carried), data.search_hz)[0]
 
     low, high = (math.log10(b) for b in data.bounds)
+
+    import scipy.optimize
 
     def root(target: float) -> float:
         try:

@@ -49,13 +49,16 @@ from __future__ import annotations
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 
 from biodyn_ctrl.errors import BiodynError, InputFileError
 from biodyn_ctrl.mapping_files import number, read_mapping
 from biodyn_ctrl.validation import frequencies_hz
+
+if TYPE_CHECKING:  # pandas only for the tables: reading a data set's source needs none of it
+    import pandas as pd
 
 __all__ = [
     "MEASURED_DIR",
@@ -370,6 +373,8 @@ def measured_data() -> pd.DataFrame:
     >>> table.set_index("name").loc["garg_ross_1976_standing", "posture"]
     'standing'
     """
+    import pandas as pd
+
     return pd.DataFrame(
         [{column: entry.get(column, "") for column in MEASURED_COLUMNS} for entry in _catalogue()],
         columns=list(MEASURED_COLUMNS),
@@ -391,6 +396,8 @@ def measured_summary(name: str) -> pd.DataFrame:
     >>> table["value"].tolist(), table["unit"].iloc[0]
     ([2.0, 6.0, 20.0], 'Hz')
     """
+    import pandas as pd
+
     entry = _entry(name)
     if entry["kind"] not in YAML_KINDS:
         raise BiodynError("name", name, f"is a measured curve, not a summary; read {entry['path']}")

@@ -26,20 +26,17 @@ from dataclasses import dataclass
 from functools import lru_cache, partial
 from importlib import resources
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from biodyn_ctrl.body.seated import SeatedModel, seated_model
 from biodyn_ctrl.errors import InputFileError
 from biodyn_ctrl.mapping_files import number, read_mapping
-from biodyn_ctrl.studies.calibration_targets import (
-    fairley_griffin_apparent_mass,
-    iso5982_seat_to_head,
-    seat_apparent_mass,
-    seat_to_head,
-)
-from biodyn_ctrl.studies.joint_fit import FitTarget, JointFitResult, fit_targets
 from biodyn_ctrl.validation import is_whole_number
+
+if TYPE_CHECKING:  # the targets and the fit (python-control, scipy.optimize) only where a fit runs
+    from biodyn_ctrl.studies.joint_fit import FitTarget, JointFitResult
 
 __all__ = [
     "CALIBRATION_FILE",
@@ -245,6 +242,14 @@ def calibration_body(
 
 def seated_targets(calibration: SeatedCalibration | None = None, weight: float | None = None) -> list[FitTarget]:
     """The two targets of the fit; ``weight`` replaces the apparent mass's stored weight (a study)."""
+    from biodyn_ctrl.studies.calibration_targets import (
+        fairley_griffin_apparent_mass,
+        iso5982_seat_to_head,
+        seat_apparent_mass,
+        seat_to_head,
+    )
+    from biodyn_ctrl.studies.joint_fit import FitTarget
+
     data = seated_calibration_data() if calibration is None else calibration
     f_head, f_seat = data.freqs_hz[TARGETS[0]], data.freqs_hz[TARGETS[1]]
     at = data.normalised_at_hz
@@ -290,6 +295,8 @@ def fit_seated_calibration(
         the 15-mass body can take the two curves' shapes, not a measurement uncertainty.
     """
     data = seated_calibration_data() if calibration is None else calibration
+    from biodyn_ctrl.studies.joint_fit import fit_targets
+
     return fit_targets(calibration_body, seated_targets(data, weight), data.parameters)
 
 
