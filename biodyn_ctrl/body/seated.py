@@ -59,7 +59,7 @@ from collections.abc import Mapping
 from biodyn_ctrl.body.anthropometry import Subject
 from biodyn_ctrl.body.network import GROUND, LumpedModel
 from biodyn_ctrl.body.segment_formulas import positive_value, truncated_ellipsoid_stiffness
-from biodyn_ctrl.body.segments import SegmentParameters, body_segments, subject_and_parameters
+from biodyn_ctrl.body.segments import SegmentParameters, body_segments, segment_properties, subject_and_parameters
 from biodyn_ctrl.body.standing import DOF_KIND, DOFS, INPUT_GROUPS, THESIS_CITATION
 from biodyn_ctrl.body.tissue_damping import STANDING_GROUPS, with_group_damping
 from biodyn_ctrl.errors import BiodynError
@@ -72,6 +72,9 @@ __all__ = [
     "SeatedModel",
     "seated_model",
     "seated_element_groups",
+    "seated_elements",
+    "seated_spring_values",
+    "seated_dashpot_values",
     "across_stiffness",
 ]
 
@@ -113,8 +116,14 @@ SEATED_GROUPS = {
 }
 
 
-def _elements(footrest: str, backrest: bool) -> list[tuple[str, str, str | None, str]]:
-    """``(node_a, node_b, support or None, label)`` of every spring, in label order."""
+def seated_elements(footrest: str = "base", backrest: bool = False) -> list[tuple[str, str, str | None, str]]:
+    """``(node_a, node_b, support or None, label)`` of every spring, in label order.
+
+    Examples
+    --------
+    >>> seated_elements()[-1]
+    ('left_upper_leg', 'ground', 'seat', 'K19')
+    """
     rows = [(a, b, None, label) for label, a, b in _INNER]
     if footrest != "none":
         rows += [(dof, GROUND, support, label) for label, dof, support in _FOOTREST]
@@ -132,7 +141,7 @@ def seated_element_groups(footrest: str = "base", backrest: bool = False) -> dic
     >>> sorted(set(seated_element_groups().values()))
     ['arms', 'legs', 'neck', 'pelvis', 'spine']
     """
-    return {label: SEATED_GROUPS[label] for *_, label in _elements(footrest, backrest)}
+    return {label: SEATED_GROUPS[label] for *_, label in seated_elements(footrest, backrest)}
 
 
 def across_stiffness(a: float, b: float, c: float, modulus: float, truncation: float = 0.05) -> float:
@@ -193,9 +202,10 @@ class SeatedModel(LumpedModel):
         β reused for that half (the thigh's too: eq. 5.1 knows no direction).
         """
         beta = {dof: segments[DOF_KIND[dof]].damping for dof in DOFS}
+        values = seated_dashpot_values(beta, self.footrest, self.backrest)
         return [
-            (a, b, 2.0 * beta[a] if b == GROUND else 2.0 * beta[a] * beta[b] / (beta[a] + beta[b]), "C" + label[1:])
-            for a, b, _, label in _elements(self.footrest, self.backrest)
+            (a, b, value, "C" + label[1:])
+            for (a, b, _, label), value in zip(seated_elements(self.footrest, self.backrest), values)
         ]
 
 
@@ -225,36 +235,90 @@ def _check_options(footrest, damping, backrest, damping_ratio, backrest_modulus)
         raise BiodynError("backrest_modulus", backrest_modulus, "applies to a backrest; give backrest=True")
 
 
-def _springs(segments, parameters, footrest, backrest, contact, back) -> tuple[list[tuple], dict]:
-    """The springs ``(a, b, N/m, label)`` and the stiffnesses behind them."""
+def seated_spring_values(
+    properties: Mapping,
+    parameters: SegmentParameters,
+    footrest: str = "base",
+    backrest: bool = False,
+    contact=None,
+    back=None,
+) -> tuple[list, dict]:
+    """The stiffness in N/m of each spring of :func:`seated_elements`, in order, and the stiffnesses behind them.
+
+    Parameters
+    ----------
+    properties : dict
+        :func:`~biodyn_ctrl.body.segments.segment_properties` of one subject (numbers) or of
+        many (arrays of shape ``(n,)``): the one formula for both.
+    parameters : SegmentParameters
+    footrest, backrest
+        As :func:`seated_model`.
+    contact, back : float, optional
+        ``contact_modulus`` and ``backrest_modulus`` in Pa.
+
+    Returns
+    -------
+    values : list
+        One number (or array) per spring.
+    stiffness : dict
+        ``{"across_upper_leg": S⊥, "contact": {"lower_torso": S, "upper_leg": S}}`` in N/m.
+    """
     t = parameters.truncation
-    thigh = segments["upper_leg"]
-    across = across_stiffness(thigh.a, thigh.b, thigh.c, parameters.modulus_of("upper_leg"), t)
-    per_dof = {dof: across if DOF_KIND[dof] == "upper_leg" else segments[DOF_KIND[dof]].stiffness for dof in DOFS}
-    pelvis = segments["lower_torso"]
+    thigh = properties["upper_leg"]
+    across = across_stiffness(thigh["a"], thigh["b"], thigh["c"], parameters.modulus_of("upper_leg"), t)
+    per_dof = {dof: across if DOF_KIND[dof] == "upper_leg" else properties[DOF_KIND[dof]]["stiffness"] for dof in DOFS}
+    pelvis = properties["lower_torso"]
     contact_lt = (
-        pelvis.stiffness if contact is None else truncated_ellipsoid_stiffness(pelvis.a, pelvis.b, pelvis.c, contact, t)
+        pelvis["stiffness"]
+        if contact is None
+        else truncated_ellipsoid_stiffness(pelvis["a"], pelvis["b"], pelvis["c"], contact, t)
     )
-    contact_ul = across if contact is None else across_stiffness(thigh.a, thigh.b, thigh.c, contact, t)
+    contact_ul = across if contact is None else across_stiffness(thigh["a"], thigh["b"], thigh["c"], contact, t)
     to_support = {
         "lower_torso": 2.0 * contact_lt,
         "right_upper_leg": 2.0 * contact_ul,
         "left_upper_leg": 2.0 * contact_ul,
-        "right_foot": 2.0 * segments["foot"].stiffness,
-        "left_foot": 2.0 * segments["foot"].stiffness,
+        "right_foot": 2.0 * properties["foot"]["stiffness"],
+        "left_foot": 2.0 * properties["foot"]["stiffness"],
     }
     for dof in ("upper_torso", "central_torso"):
-        s = segments[dof]
+        s = properties[dof]
         modulus = back if back is not None else contact if contact is not None else parameters.modulus_of(dof)
-        to_support[dof] = modulus / 3.0 * math.pi * s.a * s.c / s.b
+        to_support[dof] = modulus / 3.0 * math.pi * s["a"] * s["c"] / s["b"]
+    values = [
+        to_support[a] if b == GROUND else 2.0 * per_dof[a] * per_dof[b] / (per_dof[a] + per_dof[b])
+        for a, b, _, _ in seated_elements(footrest, backrest)
+    ]
+    return values, {"across_upper_leg": across, "contact": {"lower_torso": contact_lt, "upper_leg": contact_ul}}
+
+
+def seated_dashpot_values(beta: Mapping, footrest: str = "base", backrest: bool = False) -> list:
+    """Eq. 5.1 dashpots in N·s/m beside each spring of :func:`seated_elements`, from each dof's β (numbers or arrays).
+
+    Between masses by the series rule ``2 β_a β_b/(β_a + β_b)``; to a support ``2 β``.
+    """
+    return [
+        2.0 * beta[a] if b == GROUND else 2.0 * beta[a] * beta[b] / (beta[a] + beta[b])
+        for a, b, _, _ in seated_elements(footrest, backrest)
+    ]
+
+
+def _springs(subject, parameters, footrest, backrest, contact, back) -> tuple[list[tuple], dict]:
+    """The springs ``(a, b, N/m, label)`` and the stiffnesses behind them."""
+    values, stiffness = seated_spring_values(
+        segment_properties(subject, parameters), parameters, footrest, backrest, contact, back
+    )
     springs = [
-        (a, b, to_support[a] if b == GROUND else 2.0 * per_dof[a] * per_dof[b] / (per_dof[a] + per_dof[b]), label)
-        for a, b, _, label in _elements(footrest, backrest)
+        (a, b, float(value), label) for (a, b, _, label), value in zip(seated_elements(footrest, backrest), values)
     ]
     bad = [label for *_, value, label in springs if not (math.isfinite(value) and value > 0.0)]
     if bad:
         raise BiodynError("elastic_modulus", parameters.modulus(), f"leads to {bad[0]} out of the range of a float")
-    return springs, {"across_upper_leg": across, "contact": {"lower_torso": contact_lt, "upper_leg": contact_ul}}
+    stiffness = {
+        "across_upper_leg": float(stiffness["across_upper_leg"]),
+        "contact": {k: float(v) for k, v in stiffness["contact"].items()},
+    }
+    return springs, stiffness
 
 
 def seated_model(
@@ -323,8 +387,8 @@ def seated_model(
     contact = _modulus("contact_modulus", contact_modulus)
     back = _modulus("backrest_modulus", backrest_modulus)
     segments = body_segments(subject, segment_parameters)
-    springs, stiffness = _springs(segments, segment_parameters, footrest, backrest, contact, back)
-    rows = _elements(footrest, backrest)
+    springs, stiffness = _springs(subject, segment_parameters, footrest, backrest, contact, back)
+    rows = seated_elements(footrest, backrest)
     supports = {
         name: [label for *_, support, label in rows if support == name]
         for name in ("seat", "footrest", "backrest")

@@ -40,6 +40,7 @@ __all__ = [
     "STANDING_GROUPS",
     "check_group_ratios",
     "group_dashpots",
+    "group_damping_factors",
     "with_group_damping",
 ]
 
@@ -149,16 +150,44 @@ def group_dashpots(
     >>> round(c, 6) == round(1e5 / (2 * math.pi * 5), 6)
     True
     """
+    factors = group_damping_factors([label for *_, label in springs], element_groups, ratios, reference_hz)
+    return [
+        (node_a, node_b, factor * k, "C" + label.removeprefix("K"))
+        for (node_a, node_b, k, label), factor in zip(springs, factors)
+    ]
+
+
+def group_damping_factors(
+    labels: Sequence[str],
+    element_groups: Mapping[str, str],
+    ratios: Mapping[str, float],
+    reference_hz: float = REFERENCE_FREQUENCY_HZ,
+) -> list[float]:
+    """``c / k = 2 ζ_g / (2π f_ref)`` in s of each spring label: its dashpot is this times its stiffness.
+
+    The one place the formula lives; :func:`group_dashpots` applies it to one body, the stacks
+    of many bodies (:mod:`biodyn_ctrl.body.stacks`) to arrays of stiffnesses.
+
+    Raises
+    ------
+    BiodynError
+        For a label without a group, or a group without a ratio.
+
+    Examples
+    --------
+    >>> [round(f * 2 * math.pi * 5, 12) for f in group_damping_factors(["K1"], {"K1": "neck"}, {"neck": 0.25})]
+    [0.5]
+    """
     omega = 2.0 * math.pi * reference_hz
-    dampers = []
-    for node_a, node_b, k, label in springs:
+    factors = []
+    for label in labels:
         group = element_groups.get(label)
         if group is None or group not in ratios:
             raise BiodynError(
                 "springs", label, f"has no damping group; the groups are {sorted(set(element_groups.values()))}"
             )
-        dampers.append((node_a, node_b, 2.0 * ratios[group] * k / omega, "C" + label.removeprefix("K")))
-    return dampers
+        factors.append(2.0 * ratios[group] / omega)
+    return factors
 
 
 def with_group_damping(model, damping_ratio, groups: Mapping[str, str] | None = None):

@@ -44,6 +44,7 @@ from biodyn_ctrl.dynamics.frequency_domain.biodynamic import apparent_mass
 from biodyn_ctrl.errors import BiodynError, InputFileError
 from biodyn_ctrl.mapping_files import number, read_mapping
 from biodyn_ctrl.studies.seated_calibration import (
+    body_settings,
     calibrated_seated_model,
     fit_seated_calibration,
     frequencies_of,
@@ -63,6 +64,7 @@ __all__ = [
     "fit_standing_calibration",
     "calibrated_standing_model",
     "calibrated_model",
+    "calibrated_settings",
     "fit_calibration",
     "calibration_read_at",
 ]
@@ -71,7 +73,6 @@ __all__ = [
 POSTURES = ("standing", "seated")
 #: The standing calibration's data file, relative to the package.
 CALIBRATION_FILE = "data/calibrated_standing.yaml"
-_ARMS = ("upper_arm", "lower_arm")
 _CARRIED = ("elastic_modulus", "arm_modulus", "tissue_damping_ratio", "arm_damping_ratio")
 #: What the standing body is calibrated to, in the words its metadata and docs use.
 CLAIM = "apparent-mass peak at 5.5 Hz (the stated band 5-6 Hz) only"
@@ -218,13 +219,10 @@ def standing_body(
         or not (math.isfinite(stiffness_factor) and stiffness_factor > 0)
     ):
         raise BiodynError("stiffness_factor", stiffness_factor, "must be a positive number (1 keeps the seated moduli)")
-    body = standing_model(
-        subject,
-        elastic_modulus=stiffness_factor * elastic_modulus,
-        moduli=dict.fromkeys(_ARMS, stiffness_factor * arm_modulus),
+    parameters, ratios = body_settings(
+        stiffness_factor * elastic_modulus, stiffness_factor * arm_modulus, tissue_damping_ratio, arm_damping_ratio
     )
-    ratios = dict.fromkeys(("neck", "spine", "pelvis", "legs"), tissue_damping_ratio) | {"arms": arm_damping_ratio}
-    damped = with_group_damping(body, ratios)
+    damped = with_group_damping(standing_model(subject, **parameters), ratios)
     damped.metadata = {**damped.metadata, "posture": "standing", "stiffness_factor": float(stiffness_factor)}
     return damped
 
@@ -394,6 +392,49 @@ def calibrated_model(subject=None, *, posture: str = "standing"):
     if _check_posture(posture) == "seated":
         return calibrated_seated_model(subject)
     return calibrated_standing_model(subject)
+
+
+def calibrated_settings(posture: str = "standing") -> tuple[dict, dict]:
+    """What :func:`calibrated_model` applies to every subject's segments: segment parameters and group ratios.
+
+    The same for every subject, so a population builds many calibrated bodies from one pair
+    (:mod:`biodyn_ctrl.studies.population_bodies`).
+
+    Returns
+    -------
+    parameters : dict
+        Fields of :class:`~biodyn_ctrl.body.segments.SegmentParameters` (moduli in Pa).
+    ratios : dict
+        ζ at 5 Hz of each tissue group (:mod:`biodyn_ctrl.body.tissue_damping`).
+
+    Raises
+    ------
+    BiodynError
+        For an unknown posture; :class:`InputFileError` for a calibration file without a fit.
+
+    Examples
+    --------
+    >>> parameters, ratios = calibrated_settings("seated")
+    >>> sorted(parameters), sorted(ratios)
+    (['elastic_modulus', 'moduli'], ['arms', 'legs', 'neck', 'pelvis', 'spine'])
+    """
+    if _check_posture(posture) == "seated":
+        data = seated_calibration_data()
+        values = {k: v for k, v in data.fitted.items() if k != "sprung_fraction"}
+        if not values:
+            raise InputFileError(data.path, "fitted", None, "holds no fit yet; run tools/make_calibration.py")
+        return body_settings(**values)
+    data = standing_calibration_data()
+    if not data.fitted or not data.carried:
+        raise InputFileError(data.path, "fitted", None, "holds no fit yet; run tools/make_calibration.py")
+    factor = data.fitted["stiffness_factor"]
+    carried = data.carried
+    return body_settings(
+        factor * carried["elastic_modulus"],
+        factor * carried["arm_modulus"],
+        carried["tissue_damping_ratio"],
+        carried["arm_damping_ratio"],
+    )
 
 
 def fit_calibration(posture: str = "standing"):

@@ -1,9 +1,11 @@
-"""Population studies: many subjects, every standing model, one table — in process or on a Dask cluster.
+"""Population studies: many subjects, the body of each, one table — in process or on a Dask cluster.
 
-:func:`population` draws subjects (or takes a table of measured ones), builds the standing
-model of each with the batched segment formulas (:mod:`biodyn_ctrl.body.stacks.standing_stacks`),
-solves all their eigenproblems as stacks (:mod:`biodyn_ctrl.dynamics.modes.stacked_modes`) and
-returns one :class:`pandas.DataFrame`, one row per subject. :func:`population_summary`
+:func:`population` draws subjects (or takes a table of measured ones), builds the body
+``model=`` names for each — the standing, calibrated, seated or calibrated seated body with
+the batched formulas (:mod:`biodyn_ctrl.body.stacks`), or any ``build(subject)`` one by one
+(:mod:`biodyn_ctrl.studies.population_bodies`) — solves all their eigenproblems as stacks
+(:mod:`biodyn_ctrl.dynamics.modes.stacked_modes`) and returns one :class:`pandas.DataFrame`,
+one row per subject, its ``"model"`` column and ``attrs["model"]`` naming the body. :func:`population_summary`
 gives its percentiles; ``bd.plot_population`` draws them.
 
 Work is split into chunks of ``chunk_size`` subjects. Chunk ``i`` draws its random numbers
@@ -25,16 +27,17 @@ import numpy as np
 from biodyn_ctrl.body.anthropometry import Subject
 from biodyn_ctrl.body.segments import SEGMENT_KINDS, SegmentParameters, segment_properties
 from biodyn_ctrl.body.stacks.distributions import AnthropometricDistribution, LogNormal, Uniform, draw_parameter
-from biodyn_ctrl.body.stacks.standing_stacks import checked_mirror_bases, standing_stack
+from biodyn_ctrl.body.stacks.standing_stacks import checked_mirror_bases
 from biodyn_ctrl.body.stacks.subject_batches import MASS_COLUMN, MEASUREMENT_COLUMNS, SubjectBatch
 from biodyn_ctrl.body.standing import DOFS, STIFFNESS_RULES
-from biodyn_ctrl.dynamics.modes.stacked_modes import stacked_modes
+from biodyn_ctrl.dynamics.modes.stacked_modes import StackedModes, stacked_modes
 from biodyn_ctrl.dynamics.modes.stacked_responses import (
     apparent_mass_response,
     response_peaks,
     transmissibility_response,
 )
 from biodyn_ctrl.errors import BiodynError
+from biodyn_ctrl.studies.population_bodies import PopulationBody, body_stack, built_model, population_body
 from biodyn_ctrl.validation import frequencies_hz, is_number
 
 __all__ = ["population", "population_summary", "PARAMETER_UNITS", "FEATURE_COLUMNS"]
@@ -69,6 +72,7 @@ class _Study:
     geometry: str
     stiffness_rule: str
     band_hz: tuple
+    body: PopulationBody
 
 
 def _count(value: object) -> int:
@@ -158,11 +162,10 @@ def _chunk(study: _Study, rows: tuple[int, int], seed: np.random.SeedSequence):
     count = stop - start
     batch = study.distribution.draw(count, rng) if study.subjects is None else study.subjects.take(slice(start, stop))
     drawn = {name: draw_parameter(value, rng, count) for name, value in sorted(study.parameters.items())}
-    stack = standing_stack(batch, SegmentParameters(geometry=study.geometry, **drawn), study.stiffness_rule)
-    symmetric, antisymmetric = checked_mirror_bases(stack.dofs)
-    modes = stacked_modes(stack.masses, stack.K, stack.C, blocks=[symmetric, antisymmetric], vectors=[True, False])
+    stack = body_stack(study.body, batch, drawn, study.geometry, study.stiffness_rule, start)
+    modes = _modes(stack, study.body.build is not None)
     _, ratios, overdamped = modes.damping()
-    am_peak, am_freq = response_peaks(apparent_mass_response(modes), study.band_hz)
+    am_peak, am_freq = response_peaks(apparent_mass_response(modes, stack.base_mass), study.band_hz)
     head_peak, head_freq = response_peaks(transmissibility_response(modes, DOFS.index("head")), study.band_hz)
     columns = {name: batch.L(number) for number, name in enumerate(MEASUREMENT_COLUMNS, start=1)}
     columns[MASS_COLUMN] = batch.body_mass
@@ -171,9 +174,25 @@ def _chunk(study: _Study, rows: tuple[int, int], seed: np.random.SeedSequence):
     columns.update({f"damping ratio {r + 1}": ratios[:, r] for r in range(len(DOFS))})
     columns["overdamped poles"] = overdamped
     columns.update(zip(FEATURE_COLUMNS, (am_peak, am_freq, head_peak, head_freq)))
+    columns["model"] = study.body.name
     table = pd.DataFrame(columns)
     table.index = pd.RangeIndex(start, stop, name="subject")
     return table
+
+
+def _modes(stack, may_be_asymmetric: bool) -> StackedModes:
+    """The stack's modes, split into symmetric and antisymmetric motions (the named bodies are mirror-symmetric).
+
+    A callable's bodies may not be: where the split does not hold, the chunk is solved whole.
+    Either way no result depends on which vectors LAPACK picks inside a degenerate pair.
+    """
+    symmetric, antisymmetric = checked_mirror_bases(DOFS)
+    try:
+        return stacked_modes(stack.masses, stack.K, stack.C, blocks=[symmetric, antisymmetric], vectors=[True, False])
+    except BiodynError as exc:
+        if not may_be_asymmetric or exc.field != "blocks":
+            raise
+    return stacked_modes(stack.masses, stack.K, stack.C)
 
 
 def _client(scheduler):
@@ -218,6 +237,7 @@ def population(
     reference: Subject | None = None,
     spread: float = 1.0,
     cv: Mapping[str, float] | None = None,
+    model="standing",
     stiffness_rule: str = "series",
     band_hz=(0.5, 80.0),
     chunk_size: int = 2000,
@@ -225,7 +245,7 @@ def population(
     progress: bool | None = None,
     **parameters,
 ):
-    """Build the standing model of every subject of a population; one table row per subject.
+    """Build the body of every subject of a population; one table row per subject.
 
     Parameters
     ----------
@@ -247,8 +267,17 @@ def population(
         Factor on every spread of the distribution (≥ 0; 0 gives the reference n times).
     cv : mapping of str to float, optional
         Coefficients of variation of single variables (≥ 0), e.g. ``{"body_mass": 0.1}``.
+    model : str or callable
+        The body of each subject (:mod:`biodyn_ctrl.studies.population_bodies`):
+        ``"standing"`` (default; ``"thesis"`` is the same, the thesis's equations),
+        ``"calibrated"`` (``calibrated_model(subject)``), ``"seated"`` (``seated_model(subject)``)
+        or ``"calibrated_seated"`` (``calibrated_model(subject, posture="seated")``), built as
+        stacks of matrices; or a callable ``build(subject) -> LumpedModel`` with the 15 dofs
+        of these bodies, **called once per subject** (a Python loop: as fast as it is; every
+        support is driven by the base). The calibrated bodies and a callable take no
+        ``**parameters`` nor ``stiffness_rule``: they set their own.
     stiffness_rule : str
-        As :func:`standing_model`.
+        As :func:`standing_model` (the standing bodies only).
     band_hz : tuple of float
         Where the response peaks are sought, Hz (default 0.5-80 Hz, the band of ISO 2631-1).
     chunk_size : int
@@ -280,7 +309,9 @@ def population(
     BiodynError
         Before any work: for ``n`` not a whole number ≥ 1, a negative spread or CV, a
         parameter outside its range, a scheduler that is not a Dask client (or Dask not
-        installed), a bad ``chunk_size`` or band.
+        installed), a bad ``chunk_size`` or band, an unknown ``model`` (the names listed), or
+        a ``build`` that fails or returns no 15-dof model for the reference subject; during
+        the work, for a ``build`` that does so for a subject (naming its row).
 
     Examples
     --------
@@ -289,6 +320,9 @@ def population(
     (3, [63.1, 65.6, 61.6])
     >>> int(table["overdamped poles"].sum()), bool((table["apparent mass peak frequency (Hz)"] > 1).all())
     (0, True)
+    >>> seated = population(3, seed=1, model="calibrated_seated")
+    >>> seated.attrs["model"], bool(seated["apparent mass peak frequency (Hz)"].between(3, 7).all())
+    ('calibrated_seated', True)
     """
     import pandas as pd
 
@@ -327,10 +361,13 @@ def population(
         raise BiodynError("band_hz", band_hz, "must be (low, high) in Hz with 0 ≤ low < high")
     frequencies_hz("band_hz", band)  # not where w^2 overflows
     checked, geometry = _check_parameters(dict(parameters), ref)
+    body = population_body(model, dict(parameters), stiffness_rule)
+    if body.build is not None:  # fail on the first subject rather than after the first chunk
+        built_model(body.build, ref, "0" if batch is not None else "reference of the distribution")
     root = _seed_sequence(seed)
     client, close = _client(scheduler)
 
-    study = _Study(distribution, batch, checked, geometry, stiffness_rule, (float(band[0]), float(band[1])))
+    study = _Study(distribution, batch, checked, geometry, stiffness_rule, (float(band[0]), float(band[1])), body)
     bounds = [(start, min(start + size, count)) for start in range(0, count, size)]
     seeds = root.spawn(len(bounds))
     bar = _progress(count, progress)
@@ -360,6 +397,8 @@ def population(
         "parameters": {k: repr(v) for k, v in checked.items()}
         | {"geometry": geometry, "stiffness_rule": stiffness_rule},
         "band (Hz)": list(study.band_hz),
+        "model": body.name,
+        "model description": body.description,
     }
     return table
 
@@ -392,7 +431,8 @@ def population_summary(table, percentiles=(5, 25, 50, 75, 95)):
     Returns
     -------
     pandas.DataFrame
-        One row per column of ``table`` (its name, with its unit), columns ``"P5"`` …, ``"mean"``, ``"std"``.
+        One row per column of ``table`` (its name, with its unit), columns ``"P5"`` …, ``"mean"``,
+        ``"std"``; ``attrs["model"]`` the body the table was built with.
 
     Examples
     --------
@@ -411,4 +451,14 @@ def population_summary(table, percentiles=(5, 25, 50, 75, 95)):
     result = pd.DataFrame({f"P{p:g}": numeric.quantile(p / 100.0) for p in values})
     result["mean"] = numeric.mean()
     result["std"] = numeric.std()
+    result.attrs = {"model": _model_of(table), "subjects": len(table)}
     return result
+
+
+def _model_of(table) -> str:
+    """The body a population table was built with: its attrs, else its ``"model"`` column (a CSV read back)."""
+    if table.attrs.get("model"):
+        return str(table.attrs["model"])
+    if "model" in table and len(table):
+        return ", ".join(map(str, dict.fromkeys(table["model"])))
+    return "unknown"

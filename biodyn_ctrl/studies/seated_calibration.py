@@ -52,6 +52,7 @@ __all__ = [
     "seated_targets",
     "fit_seated_calibration",
     "calibrated_seated_model",
+    "body_settings",
 ]
 
 #: The calibration's data file, relative to the package.
@@ -229,18 +230,37 @@ def calibration_body(
     >>> body.metadata["damping"]["damping_ratio"]["arms"]
     0.3
     """
-    groups = dict.fromkeys(("neck", "spine", "pelvis", "legs"), tissue_damping_ratio) | {"arms": arm_damping_ratio}
+    parameters, groups = body_settings(elastic_modulus, arm_modulus, tissue_damping_ratio, arm_damping_ratio)
     if backrest:
         groups["backrest"] = tissue_damping_ratio
     return seated_model(
-        subject,
-        damping="group",
-        damping_ratio=groups,
-        footrest=footrest,
-        backrest=backrest,
-        elastic_modulus=elastic_modulus,
-        moduli=dict.fromkeys(_ARMS, arm_modulus),
+        subject, damping="group", damping_ratio=groups, footrest=footrest, backrest=backrest, **parameters
     )
+
+
+def body_settings(
+    elastic_modulus: float, arm_modulus: float, tissue_damping_ratio: float, arm_damping_ratio: float
+) -> tuple[dict, dict]:
+    """The segment parameters and the damping ratio of each tissue group of a calibrated body.
+
+    The one place the four calibrated values become model settings, for the seated body,
+    the standing one (:func:`~biodyn_ctrl.studies.calibration.standing_body`) and populations.
+
+    Returns
+    -------
+    parameters : dict
+        ``{"elastic_modulus": E, "moduli": {"upper_arm": E_arm, "lower_arm": E_arm}}`` in Pa.
+    ratios : dict
+        ζ at 5 Hz of the groups neck, spine, pelvis, legs (the tissue's) and arms.
+
+    Examples
+    --------
+    >>> body_settings(1.4e6, 7e5, 0.35, 0.3)[1]
+    {'neck': 0.35, 'spine': 0.35, 'pelvis': 0.35, 'legs': 0.35, 'arms': 0.3}
+    """
+    parameters = {"elastic_modulus": elastic_modulus, "moduli": dict.fromkeys(_ARMS, arm_modulus)}
+    ratios = dict.fromkeys(("neck", "spine", "pelvis", "legs"), tissue_damping_ratio) | {"arms": arm_damping_ratio}
+    return parameters, ratios
 
 
 def seated_targets(calibration: SeatedCalibration | None = None, weight: float | None = None) -> list[FitTarget]:

@@ -25,6 +25,7 @@ from biodyn_ctrl.body.network import GROUND
 from biodyn_ctrl.body.segments import SegmentParameters, segment_properties
 from biodyn_ctrl.body.stacks.subject_batches import SubjectBatch
 from biodyn_ctrl.body.standing import CONNECTIONS, DOF_KIND, DOFS, connection_values
+from biodyn_ctrl.body.tissue_damping import STANDING_GROUPS, check_group_ratios, group_damping_factors
 from biodyn_ctrl.errors import BiodynError
 
 __all__ = ["StandingStack", "standing_stack", "element_templates", "checked_mirror_bases"]
@@ -108,7 +109,10 @@ class StandingStack:
 
 
 def standing_stack(
-    batch: SubjectBatch, parameters: SegmentParameters | None = None, stiffness_rule: str = "series"
+    batch: SubjectBatch,
+    parameters: SegmentParameters | None = None,
+    stiffness_rule: str = "series",
+    damping_ratio=None,
 ) -> StandingStack:
     """The standing models of every subject of ``batch``, as :func:`standing_model` builds each.
 
@@ -120,6 +124,10 @@ def standing_stack(
         As for :func:`standing_model`; numeric fields may be arrays of shape ``(n,)``.
     stiffness_rule : str
         ``"series"`` or ``"table_4_5"``.
+    damping_ratio : float or mapping, optional
+        None (default): the thesis's eq. 5.1 dashpots. Else a dashpot beside every spring, ``ζ_g``
+        at 5 Hz per tissue group, as :func:`~biodyn_ctrl.body.tissue_damping.with_group_damping`
+        gives the one model (one number, or ``{group: ζ}`` for neck, spine, arms, pelvis, legs).
 
     Returns
     -------
@@ -141,7 +149,12 @@ def standing_stack(
 
     masses = np.column_stack([per_dof("mass")[dof] for dof in DOFS])
     k_values = np.column_stack(connection_values(per_dof("stiffness"), stiffness_rule))
-    c_values = np.column_stack(connection_values(per_dof("damping"), "series"))
+    if damping_ratio is None:
+        c_values = np.column_stack(connection_values(per_dof("damping"), "series"))
+    else:
+        labels = [f"K{i}" for i in range(1, len(CONNECTIONS) + 1)]
+        ratios = check_group_ratios(damping_ratio, [g for g in dict.fromkeys(STANDING_GROUPS.values())])
+        c_values = k_values * np.array(group_damping_factors(labels, STANDING_GROUPS, ratios))
     templates = element_templates()
     K = np.einsum("ne,eij->nij", k_values, templates)
     C = np.einsum("ne,eij->nij", c_values, templates)

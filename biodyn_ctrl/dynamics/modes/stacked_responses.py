@@ -98,9 +98,9 @@ class StackedResponse:
         return self.static[rows, None] + omega**2 * np.einsum("nd,nkd->nk", self.output[rows], y)
 
 
-def apparent_mass_response(modes: StackedModes) -> StackedResponse:
-    """``F_base / a_base`` in kg of every model (``m_tot`` at 0 Hz)."""
-    return StackedResponse(modes, np.sqrt(modes.masses), modes.masses.sum(axis=1))
+def apparent_mass_response(modes: StackedModes, base_mass=0.0) -> StackedResponse:
+    """``F_base / a_base`` in kg of every model (``m_tot`` at 0 Hz); ``base_mass`` (kg, ``(n,)`` or one) rides on the base."""
+    return StackedResponse(modes, np.sqrt(modes.masses), modes.masses.sum(axis=1) + base_mass)
 
 
 def transmissibility_response(modes: StackedModes, dof: int) -> StackedResponse:
