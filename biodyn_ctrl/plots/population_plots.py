@@ -15,6 +15,7 @@ from matplotlib.figure import Figure
 
 from biodyn_ctrl.errors import BiodynError
 from biodyn_ctrl.plots.figures import new_figure
+from biodyn_ctrl.studies.populations import population_model
 from biodyn_ctrl.validation import figure_path
 
 __all__ = ["DEFAULT_COLUMNS", "plot_population"]
@@ -49,7 +50,7 @@ def plot_population(table, columns=None, *, bins: int = 40, path=None, title: st
     path : str or Path, optional
         Save the figure there (``.png``, ``.svg`` or ``.pdf``).
     title : str, optional
-        Default: ``"population of N subjects"``.
+        Default: ``"population of N subjects, model: NAME"``, the body the table was built with.
 
     Returns
     -------
@@ -116,7 +117,9 @@ def plot_population(table, columns=None, *, bins: int = 40, path=None, title: st
         ax.grid(True, alpha=0.3)
     for ax in axes[len(chosen) :]:
         ax.set_visible(False)
-    fig.suptitle(title if title is not None else f"population of {len(table)} subjects")
+    fig.suptitle(
+        title if title is not None else f"population of {len(table)} subjects, model: {population_model(table)}"
+    )
     if path is not None:
         fig.savefig(path)
     return fig

@@ -88,10 +88,11 @@ def population_body(model, parameters: dict, stiffness_rule: str) -> PopulationB
     --------
     >>> population_body("seated", {}, "series").seated
     True
-    >>> population_body("calibrate", {}, "series")  # doctest: +ELLIPSIS
-    Traceback (most recent call last):
-    ...
-    biodyn_ctrl.errors.BiodynError: model = 'calibrate': unknown body; did you mean 'calibrated'? use one of [...]
+    >>> try:
+    ...     population_body("calibrate", {}, "series")
+    ... except BiodynError as error:
+    ...     print(str(error)[:65])
+    model = 'calibrate': unknown body; did you mean 'calibrated'? use
     """
     names = list(POPULATION_MODELS)
     if callable(model) and not isinstance(model, str):

@@ -40,7 +40,7 @@ from biodyn_ctrl.errors import BiodynError
 from biodyn_ctrl.studies.population_bodies import PopulationBody, body_stack, built_model, population_body
 from biodyn_ctrl.validation import frequencies_hz, is_number
 
-__all__ = ["population", "population_summary", "PARAMETER_UNITS", "FEATURE_COLUMNS"]
+__all__ = ["population", "population_summary", "population_model", "PARAMETER_UNITS", "FEATURE_COLUMNS"]
 
 #: The model parameters that may be fixed or drawn, and the unit of each in column names.
 PARAMETER_UNITS = {
@@ -451,11 +451,11 @@ def population_summary(table, percentiles=(5, 25, 50, 75, 95)):
     result = pd.DataFrame({f"P{p:g}": numeric.quantile(p / 100.0) for p in values})
     result["mean"] = numeric.mean()
     result["std"] = numeric.std()
-    result.attrs = {"model": _model_of(table), "subjects": len(table)}
+    result.attrs = {"model": population_model(table), "subjects": len(table)}
     return result
 
 
-def _model_of(table) -> str:
+def population_model(table) -> str:
     """The body a population table was built with: its attrs, else its ``"model"`` column (a CSV read back)."""
     if table.attrs.get("model"):
         return str(table.attrs["model"])
