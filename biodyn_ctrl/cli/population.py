@@ -1,4 +1,4 @@
-"""``biodyn-ctrl population``: many subjects, their standing models, one table (Parquet or CSV)."""
+"""``biodyn-ctrl population``: many subjects, the body of each (``--model``), one table (Parquet or CSV)."""
 
 from __future__ import annotations
 
@@ -13,6 +13,8 @@ from biodyn_ctrl.cli.options import Option, out_option, plot_option
 from biodyn_ctrl.errors import BiodynError
 
 EXAMPLES = """  biodyn-ctrl population --n 10000 --seed 1 --out pop.parquet
+  biodyn-ctrl population --n 10000 --seed 1 --model calibrated --out calibrated.parquet --plot calibrated.png
+  biodyn-ctrl population --n 10000 --seed 1 --model calibrated_seated --out seated.csv
   biodyn-ctrl population --n 2000 --seed 1 --clearance-range 0.03 0.05 --out pop.csv --plot pop.png
   biodyn-ctrl population --subjects measured.csv --out models.parquet
   biodyn-ctrl population --n 1000000 --scheduler local --out big.parquet     (a Dask LocalCluster)
@@ -20,7 +22,9 @@ EXAMPLES = """  biodyn-ctrl population --n 10000 --seed 1 --out pop.parquet
 
 Subjects are drawn around the thesis's 50th-percentile US male (Table 4.1, 68.44 kg) with
 the relative spreads and correlations of the ANSUR II men (Gordon et al. 2014); see
-docs/populations.md. Each row: the 31 measurements (m), body mass (kg), drawn parameters,
+docs/populations.md. --model chooses the body of each subject: standing (the thesis's equations,
+the default; thesis is the same), calibrated (calibrated_model(subject)), seated, calibrated_seated;
+the table's "model" column and the plot's title name it. Each row: the 31 measurements (m), body mass (kg), drawn parameters,
 15 natural frequencies (Hz), 15 damping ratios, the apparent-mass peak (kg) and the head
 transmissibility peak (1) with their frequencies (Hz). A --subjects table names its columns
 with units, e.g. "standing_height (m)" or "L1 (cm)" and "body_mass (kg)".
@@ -37,6 +41,13 @@ OPTIONS = (
     Option("--n", "subjects to draw; default 10000", type=int, metavar="N", exclusive="source", fields=("n",)),
     Option(
         "--subjects", "a table of measured subjects (.csv or .parquet)", type=Path, metavar="FILE", exclusive="source"
+    ),
+    Option(
+        "--model",
+        "body of each subject: standing (default), thesis (the same), calibrated, seated, calibrated_seated",
+        default="standing",
+        metavar="NAME",
+        fields=("model",),
     ),
     Option(
         "--seed",
@@ -212,6 +223,7 @@ def run(options) -> int:
         parameters["viscosity"] = options.viscosity
     settings = dict(
         seed=options.seed,
+        model=options.model,
         stiffness_rule=options.stiffness_rule,
         band_hz=tuple(options.band),
         chunk_size=options.chunk_size,
@@ -229,7 +241,8 @@ def run(options) -> int:
             10000 if options.n is None else options.n, spread=spread, cv=_cv_options(options.cv), **settings
         )
     lines = [
-        f"population of {len(table)} subjects (seed {table.attrs['seed']}, chunk size {table.attrs['chunk_size']})",
+        f"population of {len(table)} subjects, model {table.attrs['model']} (seed {table.attrs['seed']}, "
+        f"chunk size {table.attrs['chunk_size']})",
         _key_summary(table),
     ]
     if out is not None:

@@ -13,7 +13,9 @@ def test_parquet_and_csv_tables_equal_the_library_call(tmp_path, capsys):
         main(["population", "--n", "20", "--seed", "5", "--chunk-size", "8", "--out", str(tmp_path / "p.parquet")]) == 0
     )
     out = capsys.readouterr().out
-    assert "population of 20 subjects (seed 5" in out and "apparent mass peak (kg)" in out and "P95" in out
+    assert (
+        "population of 20 subjects, model standing (seed 5" in out and "apparent mass peak (kg)" in out and "P95" in out
+    )
     pd.testing.assert_frame_equal(pd.read_parquet(tmp_path / "p.parquet"), expected, check_exact=True)
     assert (
         main(
@@ -82,6 +84,8 @@ def test_measured_subjects_and_drawn_clearance(tmp_path, capsys):
         (["--n", "10", "--out", "/no/such/folder/pop.parquet"], "does not exist"),
         (["--n", "10", "--plot", "pop.gif"], "--plot"),
         (["--subjects", "missing.csv"], "does not exist"),
+        (["--n", "10", "--model", "calibratd"], "did you mean 'calibrated'? use one of ['standing', 'thesis'"),
+        (["--n", "10", "--model", "calibrated", "--clearance", "0.04"], "does not apply to model 'calibrated'"),
     ],
 )
 def test_bad_input_is_one_line_and_status_2(argv, message, capsys):
@@ -102,3 +106,16 @@ def test_non_integer_n_is_a_usage_error(capsys):
     with pytest.raises(SystemExit) as exit_info:
         main(["population", "--n", "1.5"])
     assert exit_info.value.code == 2 and "invalid int value" in capsys.readouterr().err
+
+
+def test_model_calibrated_gives_the_library_table(tmp_path, capsys):
+    expected = population(12, seed=3, chunk_size=5, model="calibrated")
+    argv = ["population", "--n", "12", "--seed", "3", "--chunk-size", "5", "--model", "calibrated"]
+    assert main([*argv, "--out", str(tmp_path / "c.parquet"), "--plot", str(tmp_path / "c.png")]) == 0
+    out = capsys.readouterr().out
+    assert "population of 12 subjects, model calibrated (seed 3" in out
+    back = pd.read_parquet(tmp_path / "c.parquet")
+    pd.testing.assert_frame_equal(back, expected, check_exact=True)
+    assert back.attrs["model"] == "calibrated" and (back["model"] == "calibrated").all()
+    assert main(["population", "--n", "4", "--seed", "3", "--model", "calibrated_seated"]) == 0
+    assert "model calibrated_seated" in capsys.readouterr().out
