@@ -1,6 +1,9 @@
 """Speed of bd.population against the obvious loop over standing_model(), measured in the same run.
 
 Run as ``python benchmarks/bench_population.py [--n 10000] [--loop 500] [--repeat 3] [--dask]``.
+It first prints the time of ``population(n, model=...)`` for every named body (standing, calibrated,
+seated, calibrated_seated) beside the standing (thesis's equations) one's, with each body's loop over
+its one-by-one builder on ``--loop`` subjects scaled to ``n`` (models and modes only).
 ``population(n)`` draws ``n`` subjects and returns, for each, the 15 natural frequencies,
 the 15 damping ratios and the apparent-mass and head-transmissibility peaks. The baseline does
 the same one subject at a time, as a user would without :func:`biodyn_ctrl.population`:
@@ -51,22 +54,59 @@ def loop_modes(table, count: int) -> None:
         bd.damped_modes(model)
 
 
+#: The named bodies and how a user builds each one by one.
+BODIES = {
+    "standing": bd.standing_model,
+    "calibrated": bd.calibrated_model,
+    "seated": bd.seated_model,
+    "calibrated_seated": lambda subject: bd.calibrated_model(subject, posture="seated"),
+}
+
+
+def best_time(repeat: int, **options) -> tuple[float, object]:
+    """The best of ``repeat`` runs of ``population(**options)``, in s, and its table."""
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        table = bd.population(**options)
+        times.append(time.perf_counter() - start)
+    return min(times), table
+
+
+def compare_bodies(n: int, count: int, repeat: int) -> None:
+    """Every named body's population time beside the standing one's, and its one-by-one loop."""
+    reference = None
+    for name, build in BODIES.items():
+        bd.population(10, seed=0, model=name)  # calibration files read and cached out of the timing
+        ours, table = best_time(repeat, n=n, seed=1, model=name)
+        reference = ours if reference is None else reference
+        batch = SubjectBatch.from_frame(table.iloc[:count])
+        start = time.perf_counter()
+        for row in range(count):  # deliberately a loop: this is the baseline
+            model = build(batch.subject(row))
+            bd.natural_frequencies(model)
+            bd.damped_modes(model)
+        loop_n = (time.perf_counter() - start) / count * n
+        print(
+            f"model {name:<18} {ours:6.2f} s for {n} subjects ({ours / reference:.2f}x the standing body's); "
+            f"loop over its builder, models and modes only: {loop_n:.0f} s ({loop_n / ours:.0f}x)"
+        )
+
+
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n", type=int, default=10000, help="subjects (default 10000)")
     parser.add_argument("--loop", type=int, default=500, help="subjects the baseline loop runs on (default 500)")
     parser.add_argument("--repeat", type=int, default=3, help="repetitions of population(), best kept (default 3)")
     parser.add_argument("--dask", action="store_true", help="also run on a 2-worker LocalCluster (processes=False)")
+    parser.add_argument("--bodies-only", action="store_true", help="only the comparison of the named bodies")
     args = parser.parse_args(argv)
 
-    bd.population(10, seed=0)  # imports and caches out of the timing
-    times = []
-    for _ in range(args.repeat):
-        start = time.perf_counter()
-        table = bd.population(args.n, seed=1)
-        times.append(time.perf_counter() - start)
-    ours = min(times)
     count = min(args.loop, args.n)
+    compare_bodies(args.n, min(count, 200), args.repeat)
+    if args.bodies_only:
+        return
+    ours, table = best_time(args.repeat, n=args.n, seed=1)
     start = time.perf_counter()
     baseline = loop(table, count)
     loop_time = time.perf_counter() - start
