@@ -11,6 +11,7 @@ Modules::
     calibration     calibrated_model(posture=...): the calibrated bodies, read from data; the standing fit
     library         published lumped models of others, as model files with their sources
     populations     population(): many subjects at once, in process or on Dask -> one table
+    population_bodies  the body a population builds for each subject: a library name or a callable
 
 Nothing is imported here.
 """
