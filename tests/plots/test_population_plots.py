@@ -23,7 +23,7 @@ def test_default_panels_and_percentiles(table, tmp_path):
     assert f"P50 {np.percentile(masses, 50):.4g}" in visible[0].get_title()
     assert sum(patch.get_height() for patch in visible[0].patches) == len(table)  # every subject counted once
     assert (tmp_path / "pop.png").stat().st_size > 10_000
-    assert fig.texts[0].get_text() == "population of 300 subjects"
+    assert fig.texts[0].get_text() == "population of 300 subjects, model: standing"
 
 
 def test_bad_arguments(table):
