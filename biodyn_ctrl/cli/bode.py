@@ -19,6 +19,8 @@ EXAMPLES = """  biodyn-ctrl bode --input F_feet --output a_head --out head.png
   biodyn-ctrl bode --input a_base --output a_head --fmin 0.1 --fmax 100 --out trans.pdf
         head/platform transmissibility (without --input the platform drives the body: base excitation)
   biodyn-ctrl bode --subject me.yaml --input F_feet --output x_head --db --no-phase --out head.png
+  biodyn-ctrl bode --subject me.yaml --model calibrated_seated --output a_head --out seated.png
+        seat-to-head transmissibility of the calibrated seated body built for me.yaml
 
 Frequencies are in Hz; the file type (PNG, SVG, PDF) follows the suffix of --out. Every
 --input/--output pair is drawn, overlaid (--inputs/--outputs are the same options). The

@@ -56,14 +56,22 @@ def chosen_signals(options, default_outputs: list[str] | None = None) -> tuple[l
     return inputs, options.output or (None if default_outputs is None else list(default_outputs))
 
 
-def named_or_file_model(text: str):
-    """The model ``--model`` names: a model of the library (:func:`biodyn_ctrl.studies.library.published_model`), or a model file.
+def _is_model_file(text: str) -> bool:
+    path = Path(text)
+    return path.suffix.lower() in (".yaml", ".yml", ".json") or path.exists()
+
+
+def named_or_file_model(text: str, subject_file: Path | None = None):
+    """The model ``--model`` names, built for ``--subject`` if given: a body of the library, or a model file.
 
     Parameters
     ----------
     text : str
-        A name of ``bd.model_library()`` (``thesis``, ``standing``, ``dri`` …) or the path of a
-        ``.yaml``/``.yml``/``.json`` model file.
+        A name of ``bd.model_library()`` (``thesis``, ``standing``, ``calibrated``, ``dri`` …) or
+        the path of a ``.yaml``/``.yml``/``.json`` model file.
+    subject_file : pathlib.Path, optional
+        ``--subject``: the body of that name built for this subject
+        (:func:`biodyn_ctrl.studies.library.published_model` with ``subject=``).
 
     Returns
     -------
@@ -72,32 +80,56 @@ def named_or_file_model(text: str):
     Raises
     ------
     BiodynError
-        For an unknown name or an unreadable or invalid model file (naming the file).
+        For an unknown name, a model file or a name a subject does not build (``thesis``,
+        ``dri``) combined with a subject -- both before the subject file is read -- or an
+        unreadable or invalid model or subject file (naming the file).
+
+    Examples
+    --------
+    >>> named_or_file_model("calibrated_seated").metadata["posture"]
+    'seated'
+    >>> named_or_file_model("my_body.yaml", Path("me.yaml"))
+    Traceback (most recent call last):
+    ...
+    biodyn_ctrl.errors.BiodynError: --model = 'my_body.yaml': a model file is already built for its subject; give either --model FILE or --subject FILE (with --model calibrated, seated … to build a library body for it)
     """
-    path = Path(text)
-    if path.suffix.lower() not in (".yaml", ".yml", ".json") and not path.exists():
-        from biodyn_ctrl.studies.library import published_model
-
-        try:
-            return published_model(text)
-        except BiodynError as exc:
+    if _is_model_file(text):
+        if subject_file is not None:
             raise BiodynError(
-                "--model", text, f"neither a model file (.yaml, .yml or .json) nor a name: {exc.reason}"
-            ) from None
-    from biodyn_ctrl.body.network import LumpedModel
+                "--model",
+                text,
+                "a model file is already built for its subject; give either --model FILE or --subject FILE "
+                "(with --model calibrated, seated … to build a library body for it)",
+            )
+        from biodyn_ctrl.body.network import LumpedModel
 
-    return LumpedModel.from_file(path)
+        return LumpedModel.from_file(Path(text))
+    from biodyn_ctrl.studies.library import check_subject_applies, published_model
+
+    try:
+        if subject_file is None:
+            return published_model(text)
+        check_subject_applies(text)
+    except BiodynError as exc:
+        if exc.field == "name":
+            exc = BiodynError("--model", text, f"neither a model file (.yaml, .yml or .json) nor a name: {exc.reason}")
+        else:
+            exc = BiodynError("--model", text, f"{exc.reason}; or leave out --subject")
+        raise exc from None
+    from biodyn_ctrl.body.anthropometry import Subject
+
+    return published_model(text, subject=Subject.from_file(subject_file))
 
 
 def base_model(options):
-    """The model of ``--thesis``, ``--model`` or ``--subject`` (default: the preset), before ``--damping``."""
+    """The model of ``--thesis``, ``--model`` (built for ``--subject`` if given) or ``--subject`` (default: the preset), before ``--damping``."""
     from biodyn_ctrl.body.standing import standing_model, thesis_model
 
     if options.model is not None:
-        other = excluded_given(options, MODEL_FILE)  # --thesis, --subject: see MODEL_FILE.excludes
+        other = excluded_given(options, MODEL_FILE)  # --thesis: see MODEL_FILE.excludes
         if other:
             raise BiodynError("--model", options.model, f"give either --model or {other}, not both")
-        return named_or_file_model(options.model)
+        return named_or_file_model(options.model, options.subject)
     if options.thesis:
         return thesis_model()
     if options.subject is not None:

@@ -17,6 +17,7 @@ OUT_FORMATS = {".json": "json", ".txt": "text"}
 EXAMPLES = """  biodyn-ctrl modes                         the 50th-percentile preset
   biodyn-ctrl modes --thesis                the thesis's published model (compare Table 7.1)
   biodyn-ctrl modes --subject me.yaml --json
+  biodyn-ctrl modes --subject me.yaml --model calibrated   the calibrated body built for me.yaml
   biodyn-ctrl modes --thesis --out modes.json        JSON, as the suffix says
   biodyn-ctrl modes --plot modes.png        also draw every mode shape (stick figures)
   biodyn-ctrl modes --plot low.png --modes 4   the four lowest modes only

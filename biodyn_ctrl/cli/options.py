@@ -23,6 +23,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from biodyn_ctrl.studies.model_names import SUBJECT_BODIES, model_names
+
 __all__ = [
     "Option",
     "add_options",
@@ -68,7 +70,7 @@ class Option:
         Options of a command with the same name here exclude each other (argparse refuses both).
     excludes : tuple of str, optional
         Options this one may not be combined with, refused with a :class:`~biodyn_ctrl.errors.BiodynError`
-        where the value is used (:func:`excluded_given`; ``--model`` excludes ``--thesis``, ``--subject``).
+        where the value is used (:func:`excluded_given`; ``--model`` excludes ``--thesis``).
     fields : tuple of str, optional
         Library fields this option feeds (``("fmax", "fmax_hz")``): an error naming one names the option.
 
@@ -163,8 +165,8 @@ def excluded_given(values, option: Option) -> str | None:
 
     Examples
     --------
-    >>> excluded_given(argparse.Namespace(thesis=False, subject="me.yaml"), MODEL_FILE)
-    '--subject'
+    >>> excluded_given(argparse.Namespace(thesis=True, subject=None), MODEL_FILE)
+    '--thesis'
     """
     for flag in option.excludes:
         if getattr(values, flag.lstrip("-").replace("-", "_")):
@@ -182,18 +184,22 @@ def subject_option(help: str, *, exclusive: str | None = None) -> Option:
     return Option("--subject", help, type=Path, metavar="FILE", exclusive=exclusive)
 
 
-#: ``--model NAME_OR_FILE``; to let it combine with ``--subject``, leave ``"--subject"`` out of ``excludes``.
+#: ``--model NAME|FILE``: a body of the library (built for ``--subject`` where one is given) or a model file.
 MODEL_FILE = Option(
     "--model",
-    "a model file (YAML or JSON, see LumpedModel.to_file), instead of --subject or --thesis",
-    metavar="FILE",
-    excludes=("--thesis", "--subject"),
+    f"a body of the model library ({', '.join(model_names())}; see docs/models.md), built for --subject "
+    f"if given ({', '.join(SUBJECT_BODIES)}; giacomin_2007_allometric takes its body mass), "
+    "or a model file (YAML or JSON, see LumpedModel.to_file)",
+    metavar="NAME|FILE",
+    excludes=("--thesis",),
 )
 
 #: Which model a command builds (:func:`biodyn_ctrl.cli.common.load_model`) and its damping.
 MODEL_OPTIONS = (
     subject_option(
-        "subject measurements (YAML or JSON); default: the 50th-percentile US male preset", exclusive="source"
+        "subject measurements (YAML or JSON), alone or with --model NAME (that body built for the subject); "
+        "default: the 50th-percentile US male preset",
+        exclusive="source",
     ),
     Option(
         "--thesis",

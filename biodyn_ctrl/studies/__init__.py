@@ -9,6 +9,7 @@ Modules::
     calibration_targets  the measured curves of the calibrations (ISO 5982, Fairley & Griffin) and misfits
     seated_calibration   the calibrated seated body: its joint fit and its data file
     calibration     calibrated_model(posture=...): the calibrated bodies, read from data; the standing fit
+    model_names     the names of the model library and which a subject builds (no NumPy: --help lists them)
     library         published lumped models of others, as model files with their sources
     populations     population(): many subjects at once, in process or on Dask -> one table
 

@@ -32,7 +32,6 @@ Each call returns a new model, so a caller may change it freely.
 
 from __future__ import annotations
 
-from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 
@@ -43,12 +42,18 @@ from biodyn_ctrl.body.seated import seated_model
 from biodyn_ctrl.body.standing import THESIS_CITATION, standing_model, thesis_model
 from biodyn_ctrl.errors import BiodynError
 from biodyn_ctrl.studies.calibration import calibrated_model, calibration_read_at
+from biodyn_ctrl.studies.model_names import MODELS_DIR, SUBJECT_BODIES, model_names
 from biodyn_ctrl.validation import finite_number
 
-__all__ = ["MODELS_DIR", "THESIS_CITATION", "LIBRARY_COLUMNS", "model_library", "published_model", "model_path"]
-
-#: Where the model files live, relative to the package.
-MODELS_DIR = "data/models"
+__all__ = [
+    "MODELS_DIR",
+    "THESIS_CITATION",
+    "LIBRARY_COLUMNS",
+    "model_library",
+    "published_model",
+    "check_subject_applies",
+    "model_path",
+]
 
 #: The columns of :func:`model_library`, in order.
 LIBRARY_COLUMNS = (
@@ -111,7 +116,7 @@ _BUILT = {
         "body's (tests/body/test_seated.py)",
     },
     "calibrated_seated": {
-        "build": lambda: calibrated_model(posture="seated"),
+        "build": lambda subject=None: calibrated_model(subject, posture="seated"),
         "posture": "seated",
         "description": "the seated body with a dashpot beside every spring, its moduli and two tissue damping "
         "ratios fitted jointly to the ISO 5982:2001 mean seat-to-head transmissibility and the "
@@ -129,13 +134,8 @@ def _models_dir() -> Path:
     return Path(str(resources.files("biodyn_ctrl").joinpath(MODELS_DIR)))
 
 
-@lru_cache(maxsize=1)
-def _file_names() -> tuple[str, ...]:
-    return tuple(sorted(path.stem for path in _models_dir().glob("*.yaml")))
-
-
 def _names() -> list[str]:
-    return list(_BUILT) + list(_file_names())
+    return list(model_names())
 
 
 def model_path(name: str) -> Path:
@@ -162,7 +162,7 @@ def _check_name(name: object) -> None:
         raise BiodynError("name", name, f"unknown published model; the models are {_names()}")
 
 
-def published_model(name: str, *, body_mass: float | None = None) -> LumpedModel:
+def published_model(name: str, *, body_mass: float | None = None, subject=None) -> LumpedModel:
     """A model of the library, with its citation in ``.source``.
 
     Parameters
@@ -172,6 +172,13 @@ def published_model(name: str, *, body_mass: float | None = None) -> LumpedModel
     body_mass : float, optional
         The total body mass in kg of a model whose file gives its values as regressions on it
         (``giacomin_2007_allometric``); default the file's own.
+    subject : Subject, optional
+        The person to build the body for: the 15-segment bodies of
+        :data:`~biodyn_ctrl.studies.model_names.SUBJECT_BODIES` are built from its measurements
+        (``published_model("calibrated", subject=s)`` is ``calibrated_model(s)``), and a model
+        whose file regresses on the body mass takes the subject's ``body_mass``. The thesis's
+        published body and a model with no regression (``dri``, per kg) are refused
+        (:func:`check_subject_applies`). Default: the preset (68.44 kg).
 
     Returns
     -------
@@ -197,13 +204,25 @@ def published_model(name: str, *, body_mass: float | None = None) -> LumpedModel
     True
     >>> published_model("thesis").source.startswith("Evaluation of damping coefficients")
     True
+    >>> from biodyn_ctrl import Subject
+    >>> heavy = Subject.us_male_50th().replace(body_mass=80.0)
+    >>> round(float(published_model("calibrated", subject=heavy).M.sum()), 2)
+    80.0
+    >>> round(published_model("giacomin_2007_allometric", subject=heavy).metadata["body_mass_kg"], 2)
+    80.0
     """
+    if subject is not None:
+        check_subject_applies(name)
+        if body_mass is not None:
+            raise BiodynError("body_mass", body_mass, "give either a subject or a body mass, not both")
+        if name not in _BUILT:
+            return published_model(name, body_mass=subject.body_mass)
     _check_name(name)
     if name in _BUILT:
         if body_mass is not None:
             raise BiodynError("body_mass", body_mass, f"{name!r} is built from a subject; give it a Subject instead")
         entry = _BUILT[name]
-        model = entry["build"]()
+        model = entry["build"]() if subject is None else entry["build"](subject)
         if not name.startswith("calibrated"):  # the calibrated models cite their targets' sources too
             model.source = THESIS_CITATION
         model.description = entry["description"]
@@ -220,6 +239,43 @@ def published_model(name: str, *, body_mass: float | None = None) -> LumpedModel
         return model
     model = LumpedModel.from_file(model_path(name))
     return model if body_mass is None else _for_body_mass(model, body_mass)
+
+
+def check_subject_applies(name: str) -> None:
+    """Refuse a library model that a subject does not build, before the subject is read.
+
+    A subject builds the 15-segment bodies (:data:`~biodyn_ctrl.studies.model_names.SUBJECT_BODIES`)
+    and sets the body mass of a model whose file regresses on it. The thesis's body is its
+    published tables (``standing`` is its equations for a subject) and a model without a
+    regression (``dri``, per kg of moving mass) does not depend on who sits on it.
+
+    Raises
+    ------
+    BiodynError
+        For an unknown name or a model a subject does not build, saying which ones it does.
+
+    Examples
+    --------
+    >>> check_subject_applies("calibrated_seated")
+    >>> check_subject_applies("thesis")
+    Traceback (most recent call last):
+    ...
+    biodyn_ctrl.errors.BiodynError: model = 'thesis': is the thesis's published body (its Tables 4.4-5.6), not built from a subject; for a subject use standing (the thesis's equations) or calibrated
+    """
+    _check_name(name)
+    if name in SUBJECT_BODIES:
+        return
+    built_for_subject = ", ".join(SUBJECT_BODIES)
+    if name == "thesis":
+        reason = (
+            "is the thesis's published body (its Tables 4.4-5.6), not built from a subject; "
+            "for a subject use standing (the thesis's equations) or calibrated"
+        )
+    elif name in _BUILT or not LumpedModel.from_file(model_path(name)).metadata.get("regression"):
+        reason = f"does not depend on a subject; a subject builds {built_for_subject}"
+    else:
+        return
+    raise BiodynError("model", name, reason)
 
 
 def _for_body_mass(template: LumpedModel, body_mass) -> LumpedModel:

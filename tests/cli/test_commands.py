@@ -88,17 +88,19 @@ def test_option_fields_come_from_the_options_that_feed_them():
 
 
 def test_model_exclusions_are_data_on_the_model_option():
-    """Today --model excludes --thesis and --subject; a later issue drops '--subject' from MODEL_FILE.excludes."""
-    assert MODEL_FILE.excludes == ("--thesis", "--subject")
-    chosen = argparse.Namespace(thesis=False, subject=Path("me.yaml"))
-    assert excluded_given(chosen, MODEL_FILE) == "--subject"
-    assert excluded_given(chosen, dataclasses.replace(MODEL_FILE, excludes=("--thesis",))) is None
+    """--model excludes --thesis only: with --subject it builds the named body for the subject (issue 21)."""
+    assert MODEL_FILE.excludes == ("--thesis",)
+    chosen = argparse.Namespace(thesis=True, subject=Path("me.yaml"))
+    assert excluded_given(chosen, MODEL_FILE) == "--thesis"
+    assert excluded_given(argparse.Namespace(thesis=False, subject=Path("me.yaml")), MODEL_FILE) is None
 
 
-def test_model_with_subject_is_refused_before_any_file_is_read(capsys, tmp_path):
+def test_model_the_subject_does_not_build_is_refused_before_any_file_is_read(capsys, tmp_path):
     assert main(["modes", "--model", "thesis", "--subject", str(tmp_path / "absent.yaml")]) == 2
-    assert capsys.readouterr().err.strip() == (
-        "biodyn-ctrl modes: error: --model = 'thesis': give either --model or --subject, not both"
+    assert (
+        capsys.readouterr()
+        .err.strip()
+        .startswith("biodyn-ctrl modes: error: --model = 'thesis': is the thesis's published body")
     )
 
 

@@ -113,11 +113,11 @@ def test_unknown_damping_kind_is_a_usage_error(capsys):
     assert info.value.code == 2 and "invalid choice: 'viscous'" in capsys.readouterr().err
 
 
-def test_model_and_subject_exclude_each_other(capsys):
+def test_model_excludes_thesis_and_a_model_file_excludes_subject(capsys):
     assert main(["modes", "--model", "a.yaml", "--thesis"]) == 2
     assert "--model = 'a.yaml': give either --model or --thesis, not both" in capsys.readouterr().err
     assert main(["modes", "--model", "a.yaml", "--subject", "me.yaml"]) == 2
-    assert "not both" in capsys.readouterr().err
+    assert "a model file is already built for its subject" in capsys.readouterr().err
 
 
 def test_chosen_damping_without_kind_raises():
