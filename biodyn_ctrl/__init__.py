@@ -125,6 +125,7 @@ _API = {
     "mount": "design.mounting",
     "seat_value": "design.seat_rating",
     "flat_psd": "design.seat_rating",
+    "record_from_psd": "exposure.spectra",
     "active_isolation": "design.isolation_design",
     "reduce": "design.reduction",
     "sagittal_model": "body.sagittal",
@@ -210,6 +211,7 @@ if TYPE_CHECKING:  # static analysers and IDEs see ordinary imports
     from biodyn_ctrl.exposure.daily import daily_exposure
     from biodyn_ctrl.exposure.metrics import evaluate
     from biodyn_ctrl.exposure.records.signal_files import read_signal
+    from biodyn_ctrl.exposure.spectra import record_from_psd
     from biodyn_ctrl.exposure.weightings import apply_weighting, digital_weighting, weighting
     from biodyn_ctrl.plots.exposure_report import write_exposure_report
     from biodyn_ctrl.plots.frequency_plots import bode

@@ -34,6 +34,7 @@ from biodyn_ctrl.dynamics.systems import signal_units
 from biodyn_ctrl.dynamics.time_domain.simulation import simulate
 from biodyn_ctrl.errors import BiodynError, did_you_mean
 from biodyn_ctrl.exposure.metrics import vdv
+from biodyn_ctrl.exposure.spectra import check_psd
 from biodyn_ctrl.exposure.weightings import WEIGHTING_NAMES, weighting_response
 from biodyn_ctrl.exposure.weightings import weighting as weighting_system
 from biodyn_ctrl.validation import finite_number
@@ -111,24 +112,6 @@ def _channel(system, output: str, input: str, weighting_name: str) -> control.St
         outputs=["y"],
         states=list(system.state_labels),
     )
-
-
-def _check_psd(psd) -> tuple[np.ndarray, np.ndarray]:
-    try:
-        freqs, values = (np.asarray(part, dtype=float).ravel() for part in psd)
-    except (TypeError, ValueError):
-        raise BiodynError("psd", type(psd).__name__, "must be (freqs_hz, psd) with the PSD in (m/s^2)^2/Hz") from None
-    if freqs.size < 2 or freqs.shape != values.shape:
-        raise BiodynError(
-            "psd",
-            f"{freqs.size} frequencies, {values.size} values",
-            "need at least two frequencies (Hz) and one PSD value ((m/s^2)^2/Hz) for each",
-        )
-    if not np.all(np.isfinite(freqs)) or freqs[0] < 0 or np.any(np.diff(freqs) <= 0):
-        raise BiodynError("psd", "frequencies", "must be finite, non-negative and strictly increasing, in Hz")
-    if not np.all(np.isfinite(values)) or np.any(values < 0):
-        raise BiodynError("psd", "values", "must be finite and non-negative, in (m/s^2)^2/Hz")
-    return freqs, values
 
 
 def flat_psd(rms: float, band_hz=(0.5, 80.0), points: int = 2) -> tuple[np.ndarray, np.ndarray]:
@@ -236,7 +219,7 @@ def floor_spectra(system, psd, *, outputs, input: str = "a_floor"):
     rows = [system.output_labels.index(name) for name in outputs]
     j = system.input_labels.index(input)
     channel = control.ss(system.A, system.B[:, [j]], system.C[rows, :], system.D[rows][:, [j]])
-    freqs, values = _check_psd(psd)
+    freqs, values = check_psd(psd)
     grid = _grid(channel, freqs)
     return grid, ss_response(channel, 2 * np.pi * grid)[:, 0, :], np.interp(grid, freqs, values)
 

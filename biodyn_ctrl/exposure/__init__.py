@@ -8,6 +8,7 @@ Modules::
     metrics         a_w, running r.m.s., MTVV, VDV, MSDV, crest factor: evaluate()
     scaled_sums     sums of fourth powers without overflow; the overflow check of a record
     bands           one-third-octave bands and the band method of weighted r.m.s.
+    spectra         a stated acceleration PSD: its check, and a record of it (record_from_psd)
     accumulation    the metrics of a record that arrives block by block
     criteria        A(8), Directive 2002/44/EC, ISO 2631-1 Annex C, BS 6841, ISO 5349-1
     health          ISO 2631-1 Annex B: caution zones, the two routes, which one applies
