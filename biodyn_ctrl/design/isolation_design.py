@@ -45,11 +45,12 @@ import pandas as pd
 from biodyn_ctrl.design.blocks import sensor
 from biodyn_ctrl.design.mounting import mount
 from biodyn_ctrl.design.reduction import ModalProjection, modal_projection
-from biodyn_ctrl.design.seat_rating import _check_psd, flat_psd, floor_spectra, weighted_rms_pair
+from biodyn_ctrl.design.seat_rating import flat_psd, floor_spectra, weighted_rms_pair
 from biodyn_ctrl.design.synthesis import PlantPartition, h2_controller, hinf_controller, lqg_controller, lqr_gain
 from biodyn_ctrl.design.wiring import connect, relabel
 from biodyn_ctrl.dynamics.systems import signal_units
 from biodyn_ctrl.errors import BiodynError
+from biodyn_ctrl.exposure.spectra import check_psd
 from biodyn_ctrl.exposure.weightings import WEIGHTING_NAMES
 from biodyn_ctrl.exposure.weightings import weighting as weighting_system
 from biodyn_ctrl.validation import finite_number
@@ -432,7 +433,7 @@ def active_isolation(
             )
     if len(set(measurements)) != len(measurements) or not measurements:
         raise BiodynError("measurements", measurements, "list each measured signal once (at least one)")
-    psd = flat_psd(1.0, (0.5, 80.0)) if floor_psd is None else _check_psd(floor_psd)
+    psd = flat_psd(1.0, (0.5, 80.0)) if floor_psd is None else check_psd(floor_psd)
     freqs, values = psd
     level = float(np.trapezoid(values, freqs) / (freqs[-1] - freqs[0]))
     if level <= 0:
