@@ -13,7 +13,8 @@
 :func:`calibrated_table` gives one row per body and curve: resonance, peak and phase at 5 Hz of
 model and measurement, and the r.m.s. and largest misfit of modulus and phase
 (:func:`~biodyn_ctrl.studies.calibration_targets.curve_misfit`); :func:`calibrated_curves` the
-curves; :func:`calibrated_lines` the report's section.
+curves; :func:`calibrated_lines` the report's section and :func:`model_choice_lines` its first
+section, which body to use for what (numbers from the tables).
 :func:`biodyn_ctrl.plots.comparison_plots.plot_calibrated_comparison` draws them.
 """
 
@@ -33,7 +34,14 @@ from biodyn_ctrl.studies.calibration_targets import (
 )
 from biodyn_ctrl.studies.published_data import measured_summary
 
-__all__ = ["CALIBRATED_COLUMNS", "calibrated_bodies", "calibrated_curves", "calibrated_table", "calibrated_lines"]
+__all__ = [
+    "CALIBRATED_COLUMNS",
+    "calibrated_bodies",
+    "calibrated_curves",
+    "calibrated_table",
+    "calibrated_lines",
+    "model_choice_lines",
+]
 
 #: The columns of :func:`calibrated_table`.
 CALIBRATED_COLUMNS = (
@@ -227,3 +235,57 @@ def calibrated_lines(table: pd.DataFrame, figure: str | None, table_files: str) 
         "damping and everything above about 10 Hz are not calibrated. See `docs/measurements.md`.",
     ]
     return lines + ["**What it shows.**", "", *items, ""]
+
+
+def _in_band(peak_hz: float, band: tuple) -> str:
+    return "inside" if band[0] <= peak_hz <= band[1] else "outside"
+
+
+def model_choice_lines(table: pd.DataFrame, measured: pd.DataFrame) -> list[str]:
+    """The report's first section, "Which model for what", as Markdown lines.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        From :func:`calibrated_table`.
+    measured : pandas.DataFrame
+        From :func:`biodyn_ctrl.reproduction.measured_comparison.comparison_table` (rows
+        ``standing`` and ``thesis``: the thesis body's apparent-mass peak and fundamental).
+
+    Examples
+    --------
+    >>> from biodyn_ctrl.reproduction.measured_comparison import comparison_table
+    >>> model_choice_lines(calibrated_table(), comparison_table())[0]
+    '## Which model for what'
+    """
+    rows = table.set_index("curve")
+    head, seat = rows.loc["seat-to-head transmissibility"], rows.loc["normalised seat apparent mass"]
+    standing = rows.loc["normalised apparent mass"]
+    thesis = measured.set_index("model")
+    band = stated_checks()["standing_band_hz"]
+    eqs, pub = thesis.loc["standing"], thesis.loc["thesis"]
+    peak = "apparent-mass peak (Hz)"
+    return [
+        "## Which model for what",
+        "",
+        "* **Design with the calibrated bodies.** Standing (platforms, floors, whole-body vibration "
+        f"training): `bd.calibrated_model()`, its apparent-mass peak at {standing['resonance (Hz)']:.3g} Hz "
+        f"({_in_band(standing['resonance (Hz)'], band)} the stated {band[0]:g}–{band[1]:g} Hz, Matsumoto & "
+        "Griffin 2002). That band is all it is fitted to: the peak's height, the damping and the response "
+        "above about 10 Hz are not calibrated.",
+        '* Seated (seats, cabs, vehicles): `bd.calibrated_model(posture="seated")`, fitted to the ISO 5982:2001 '
+        "mean seat-to-head transmissibility (resonance "
+        f"{head['resonance (Hz)']:.3g} Hz against {head['measured resonance (Hz)']:.3g} Hz, largest misfit "
+        f"{head['largest misfit (1)']:.3f}) and to Fairley & Griffin's (1989) normalised apparent mass at the "
+        f"seat (largest misfit {seat['largest misfit (1)']:.3f}). Both are drawn over their data in the next "
+        "section.",
+        "* **The thesis body is the reproduction it is, not a design model.** `standing_model()` (the thesis's "
+        f"equations) peaks at {eqs[peak]:.3g} Hz, {_in_band(eqs[peak], band)} the measured band, at "
+        f"{eqs['apparent-mass peak, normalised (1)']:.3g} times its static mass (damping ratio "
+        f"{eqs['damping ratio of the fundamental']:.2g}); `thesis_model()` (its matrices as published) peaks at "
+        f"{pub[peak]:.3g} Hz, {_in_band(pub[peak], band)} the band, at "
+        f"{pub['apparent-mass peak, normalised (1)']:.3g} times its static mass, fitted to nothing measured and "
+        "not reproducing the thesis's own tables. Both are kept exactly as the thesis gives them; the rest of "
+        "this page reproduces and corrects thesis Chapter 7 with them.",
+        "",
+    ]

@@ -1,4 +1,4 @@
-"""The Chapter 7 report's ``index.md``: every table beside the thesis's, the figures, and why they differ.
+"""The report's ``index.md``: which body for what and the calibrated bodies first, then every Chapter 7 table beside the thesis's, the figures, and why they differ.
 
 Called by :func:`biodyn_ctrl.reproduction.report.build_report` with the tables it computed; writes text
 only. Every number in a column or sentence about *our* results is taken from those tables;
@@ -49,7 +49,7 @@ def _key_findings(models, modes, responses, damping, consistency) -> list[str]:
     static_ratio = float(static.iloc[0]["X1 head ours/thesis"]) if float(static.index[0]) == 0.0 else float("nan")
     medians = {case: _ratio_median(responses["published", case]) for case in LOAD_CASES}
     return [
-        "## Key findings",
+        "## Thesis Chapter 7: key findings",
         "",
         "1. **Reproduced:** the thesis's Table 7.5 is eq. 7.2 of the *velocity* ω|x| of its own Tables 7.2/7.3 "
         f"(feet within {100 * float(dev['feet_ratio'].max()):.1f} %, hands within "
@@ -422,6 +422,8 @@ def write_index(
     fine,
     seconds: float,
     measured: list[str] | None = None,
+    calibrated: list[str] | None = None,
+    choice: list[str] | None = None,
 ) -> Path:
     """Write ``index.md`` into ``out`` from the tables :func:`biodyn_ctrl.reproduction.report.build_report` computed.
 
@@ -443,6 +445,11 @@ def write_index(
         The section "How the models compare with measurements"
         (:func:`biodyn_ctrl.reproduction.measured_comparison.comparison_lines`), placed before
         the list of files.
+    calibrated, choice : list of str, optional
+        The sections "The calibrated bodies against their data"
+        (:func:`biodyn_ctrl.reproduction.calibrated_comparison.calibrated_lines`) and "Which model
+        for what" (:func:`~biodyn_ctrl.reproduction.calibrated_comparison.model_choice_lines`),
+        placed first, before the thesis's sections.
 
     Returns
     -------
@@ -457,8 +464,10 @@ def write_index(
     fmt = Path(figures["head"]).suffix.lstrip(".")
     comp, pub = models["computed"], models["published"]
     lines = [
-        "# Thesis Chapter 7, reproduced and corrected",
+        "# The calibrated bodies, and thesis Chapter 7 reproduced and corrected",
         "",
+        *(choice or []),
+        *(calibrated or []),
         *_key_findings(models, modes, responses, damping, consistency),
         "## The models and the grids",
         "",

@@ -1,6 +1,9 @@
-"""The "Chapter 7 reproduced and corrected" report: every table and figure of thesis Chapter 7, ours beside the thesis's.
+"""The report: which body for what, the calibrated bodies over their data, then thesis Chapter 7 reproduced and corrected.
 
-:func:`build_report` computes, for the subject's model (default the 50th-percentile preset,
+``index.md`` opens with which model to use for what (the calibrated standing and seated bodies to
+design with, the thesis body as the reproduction it is; numbers from the tables below) and the
+calibrated bodies over their measured curves (:mod:`biodyn_ctrl.reproduction.calibrated_comparison`),
+then every table and figure of thesis Chapter 7, ours beside the thesis's. :func:`build_report` computes, for the subject's model (default the 50th-percentile preset,
 :func:`~biodyn_ctrl.body.standing.standing_model`) and for the published model
 (:func:`~biodyn_ctrl.body.standing.thesis_model`), and writes into one directory:
 
@@ -17,8 +20,7 @@
   durations exceed the action level;
 * how the models compare with measurements -- the computed, published and calibrated models
   (and the seated DRI spine model) over what published studies state
-  (:mod:`biodyn_ctrl.reproduction.measured_comparison`), and the calibrated seated and standing
-  bodies over their measured curves (:mod:`biodyn_ctrl.reproduction.calibrated_comparison`);
+  (:mod:`biodyn_ctrl.reproduction.measured_comparison`);
 * ``index.md`` linking all of it.
 
 The computing lives in :mod:`biodyn_ctrl.reproduction.response_tables`, :mod:`biodyn_ctrl.reproduction.damping_tables`
@@ -40,6 +42,7 @@ import pandas as pd
 
 from biodyn_ctrl.dynamics.frequency_domain.grids import frequency_grid
 from biodyn_ctrl.errors import BiodynError
+from biodyn_ctrl.reproduction.calibrated_comparison import model_choice_lines
 from biodyn_ctrl.reproduction.damping_tables import (
     TABLE_7_4_SEGMENTS,
     damping_comparison,
@@ -299,7 +302,8 @@ def build_report(
     _comfort_figure(write, accel_fine, figure_format)
 
     announce(REPORT_STEPS[8])
-    measured = _measured_section(write, models["computed"], figure_format)
+    measured, measured_table = _measured_section(write, models["computed"], figure_format)
+    calibrated, calibrated_table = _calibrated_section(write, models["computed"], figure_format)
 
     announce(REPORT_STEPS[9])
     summary = {
@@ -332,6 +336,8 @@ def build_report(
         fine=fine,
         seconds=time.perf_counter() - started,
         measured=measured,
+        calibrated=calibrated,
+        choice=model_choice_lines(calibrated_table, measured_table),
     )
     write.files["index.md"] = out / "index.md"
     return dict(write.files)
@@ -413,8 +419,8 @@ def _comfort_figure(write: _Writer, accel: dict, fmt: str) -> None:
     write.figure(f"figures/comfort_chart.{fmt}", lambda p: plot_comfort_chart(chart, path=p, marker=None))
 
 
-def _measured_section(write: _Writer, computed, fmt: str) -> list[str]:
-    """The models over what published studies state: table, figure and the index's section."""
+def _measured_section(write: _Writer, computed, fmt: str) -> tuple[list[str], pd.DataFrame]:
+    """The models over what published studies state: the index's section and the table (written, with the figure)."""
     from biodyn_ctrl.plots.comparison_plots import plot_measured_comparison
     from biodyn_ctrl.reproduction.measured_comparison import (
         comparison_curves,
@@ -432,11 +438,11 @@ def _measured_section(write: _Writer, computed, fmt: str) -> list[str]:
     name = f"figures/measured_comparison.{fmt}"
     write.figure(name, lambda p: plot_measured_comparison(curves, stated_values(), labels=curve_labels(table), path=p))
     files = " · ".join(f"[{n}]({n})" for n in ("measured_comparison.csv", "measured_comparison.md"))
-    return comparison_lines(table, name, files) + _calibrated_section(write, computed, fmt)
+    return comparison_lines(table, name, files), table
 
 
-def _calibrated_section(write: _Writer, computed, fmt: str) -> list[str]:
-    """The two calibrated bodies over their measured curves: table, figure and the index's section."""
+def _calibrated_section(write: _Writer, computed, fmt: str) -> tuple[list[str], pd.DataFrame]:
+    """The two calibrated bodies over their measured curves: the index's section and the table (written, with the figure)."""
     from biodyn_ctrl.plots.comparison_plots import plot_calibrated_comparison
     from biodyn_ctrl.reproduction.calibrated_comparison import (
         calibrated_bodies,
@@ -452,4 +458,4 @@ def _calibrated_section(write: _Writer, computed, fmt: str) -> list[str]:
     name = f"figures/calibrated_comparison.{fmt}"
     write.figure(name, lambda p: plot_calibrated_comparison(calibrated_curves(bodies), stated_checks(), path=p))
     files = " · ".join(f"[{n}]({n})" for n in ("calibrated_comparison.csv", "calibrated_comparison.md"))
-    return calibrated_lines(table, name, files)
+    return calibrated_lines(table, name, files), table

@@ -95,8 +95,8 @@ def test_index_opens_with_key_findings_and_reads_in_short_paragraphs(report):
     out, _, _ = report
     text = (out / "index.md").read_text(encoding="utf-8")
     sections = re.findall(r"^## (.+)$", text, flags=re.M)
-    assert sections[0] == "Key findings"
-    findings = re.search(r"## Key findings\n\n(.*?)\n\n##", text, flags=re.S).group(1).splitlines()
+    assert sections[2] == "Thesis Chapter 7: key findings"  # after which body for what and the calibrated bodies
+    findings = re.search(r"## Thesis Chapter 7: key findings\n\n(.*?)\n\n##", text, flags=re.S).group(1).splitlines()
     assert len(findings) == 5 and [line[:3] for line in findings] == ["1. ", "2. ", "3. ", "4. ", "5. "]
     assert (
         sum("**Reproduced:**" in line for line in findings) == 2
@@ -129,11 +129,37 @@ def test_comparison_with_measurements_section(report):
 
 
 @pytest.mark.slow
+def test_index_opens_with_which_model_for_what(report):
+    """The first page names the calibrated bodies to design with and the thesis body as the reproduction,
+    with numbers from the computed tables, and shows the calibrated bodies over their data before any thesis table."""
+    out, _, _ = report
+    text = (out / "index.md").read_text(encoding="utf-8")
+    sections = re.findall(r"^## (.+)$", text, flags=re.M)
+    assert sections[:2] == ["Which model for what", "The calibrated bodies against their data"]
+    first = text[text.index("## Which model for what") : text.index("## The calibrated bodies against their data")]
+    assert "`bd.calibrated_model()`" in first and '`bd.calibrated_model(posture="seated")`' in first
+    assert "ISO 5982:2001" in first and "Fairley & Griffin" in first and "5–6 Hz" in first
+    assert "`standing_model()`" in first and "`thesis_model()`" in first and "reproduction" in first
+    calibrated = pd.read_csv(out / "calibrated_comparison.csv").set_index("curve")
+    standing = calibrated.loc["normalised apparent mass", "resonance (Hz)"]
+    head = calibrated.loc["seat-to-head transmissibility"]
+    assert 5.0 <= standing <= 6.0 and f"peak at {standing:.3g} Hz (inside the stated 5–6 Hz" in first
+    assert f"{head['resonance (Hz)']:.3g} Hz against {head['measured resonance (Hz)']:.3g} Hz" in first
+    assert f"largest misfit {head['largest misfit (1)']:.3f}" in first
+    measured = pd.read_csv(out / "measured_comparison.csv").set_index("model")
+    thesis_peak = measured.loc["standing", "apparent-mass peak (Hz)"]
+    assert f"peaks at {thesis_peak:.3g} Hz, outside the measured band" in first
+    figure = text.index("](figures/calibrated_comparison.png)")
+    assert figure < text.index("## Thesis Chapter 7: key findings") < text.index("## 7.1 Natural frequencies")
+    assert figure < text.index("| seat-to-head transmissibility |") < text.index("Table 7.1")
+
+
+@pytest.mark.slow
 def test_calibrated_bodies_section(report):
     """The calibrated seated and standing bodies over their data: the figure, the table and its misfits."""
     out, _, _ = report
     text = (out / "index.md").read_text(encoding="utf-8")
-    section = text[text.index("## The calibrated bodies against their data") : text.index("## All files")]
+    section = text[text.index("## The calibrated bodies against their data") : text.index("## Thesis Chapter 7")]
     assert "](figures/calibrated_comparison.png)" in section and "ISO 5982" in section
     assert (out / "figures" / "calibrated_comparison.png").read_bytes()[:4] == b"\x89PNG"
     table = pd.read_csv(out / "calibrated_comparison.csv").set_index("curve")
