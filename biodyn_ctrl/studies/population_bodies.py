@@ -1,16 +1,16 @@
 """The body a population study builds for each subject: a name of the model library, or a callable.
 
-=====================  =====================================================================
-``model=``             the body of each subject
-=====================  =====================================================================
-``"standing"``         :func:`~biodyn_ctrl.standing_model` (the thesis's equations, eq. 5.1 dashpots)
-``"thesis"``           the same: the thesis's body for a subject is its equations (its printed
-                       tables are one subject's and do not follow from them, ``docs/reproduction.md``)
-``"calibrated"``       ``calibrated_model(subject)``: standing, dashpots by tissue group
-``"seated"``           :func:`~biodyn_ctrl.seated_model` (rigid seat and footrest, eq. 5.1 dashpots)
+=======================  =====================================================================
+``model=``               the body of each subject
+=======================  =====================================================================
+``"standing"``           :func:`~biodyn_ctrl.standing_model` (the thesis's equations, eq. 5.1 dashpots)
+``"thesis"``             the same: the thesis's body for a subject is its equations (its printed
+                         tables are one subject's and do not follow from them, ``docs/reproduction.md``)
+``"calibrated"``         ``calibrated_model(subject)``: standing, dashpots by tissue group
+``"seated"``             :func:`~biodyn_ctrl.seated_model` (rigid seat and footrest, eq. 5.1 dashpots)
 ``"calibrated_seated"``  ``calibrated_model(subject, posture="seated")``
-``build``              any callable ``build(subject) -> LumpedModel`` with the 15 dofs of these bodies
-=====================  =====================================================================
+``build``                any callable ``build(subject) -> LumpedModel`` with the 15 dofs of these bodies
+=======================  =====================================================================
 
 The named bodies are built as stacks of matrices for a whole chunk of subjects
 (:mod:`biodyn_ctrl.body.stacks`); the calibrated ones apply the same stored values to every
