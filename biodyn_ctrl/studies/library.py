@@ -40,7 +40,7 @@ import pandas as pd
 from biodyn_ctrl.body.network import LumpedModel
 from biodyn_ctrl.body.seated import seated_model
 from biodyn_ctrl.body.standing import THESIS_CITATION, standing_model, thesis_model
-from biodyn_ctrl.errors import BiodynError
+from biodyn_ctrl.errors import BiodynError, did_you_mean
 from biodyn_ctrl.studies.calibration import calibrated_model, calibration_read_at
 from biodyn_ctrl.studies.model_names import MODELS_DIR, SUBJECT_BODIES, model_names
 from biodyn_ctrl.validation import finite_number
@@ -159,7 +159,9 @@ def model_path(name: str) -> Path:
 
 def _check_name(name: object) -> None:
     if not isinstance(name, str) or name not in _names():
-        raise BiodynError("name", name, f"unknown published model; the models are {_names()}")
+        raise BiodynError(
+            "name", name, f"unknown published model; {did_you_mean(name, _names())}the models are {_names()}"
+        )
 
 
 def published_model(name: str, *, body_mass: float | None = None, subject=None) -> LumpedModel:

@@ -223,6 +223,14 @@ def test_unknown_names_are_refused_with_the_list(bad):
     assert info.value.field == "name" and "dri" in str(info.value) and "thesis" in str(info.value)
 
 
+@pytest.mark.parametrize(
+    "typo, meant", [("seatd", "seated"), ("Calibrated", "calibrated"), ("calibrated-seated", "calibrated_seated")]
+)
+def test_a_mistyped_name_is_answered_with_the_fix(typo, meant):
+    with pytest.raises(BiodynError, match=f"did you mean '{meant}'"):
+        published_model(typo)
+
+
 def test_model_path():
     assert model_path("dri").is_file()
     with pytest.raises(BiodynError, match="built by a function"):
