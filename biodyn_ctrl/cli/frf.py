@@ -7,7 +7,7 @@ import sys
 from biodyn_ctrl.cli import common
 from biodyn_ctrl.cli.commands import Command
 from biodyn_ctrl.cli.common import write_json
-from biodyn_ctrl.cli.option_checks import check_excitation, grid_step, output_format, warn_unused
+from biodyn_ctrl.cli.option_checks import check_excitation, grid_step, warn_unused, writes_json
 from biodyn_ctrl.cli.options import (
     MODEL_OPTIONS,
     Option,
@@ -225,19 +225,9 @@ def run(options) -> int:
     from biodyn_ctrl.validation import figure_path
 
     plot_path = figure_path(options.plot)  # a bad suffix is refused before the work
-    as_json = options.json
-    if options.out is not None:  # a .json --out is JSON; --json with a .csv one is refused
-        as_json = (
-            output_format(
-                "--out",
-                options.out,
-                OUT_FORMATS,
-                chosen="json" if options.json else None,
-                chosen_option="--json",
-                default="csv",
-            )
-            == "json"
-        )
+    as_json = writes_json(
+        options, OUT_FORMATS, default="csv"
+    )  # a .json --out is JSON; --json with a .csv one is refused
     if options.part and (as_json or options.out is not None):
         warn_unused("frf", ["--part"], "to JSON or CSV output, which holds amplitude, phase, real and imag")
     model, frf = compute(options)

@@ -7,7 +7,7 @@ import sys
 from biodyn_ctrl.cli import common
 from biodyn_ctrl.cli.commands import Command
 from biodyn_ctrl.cli.common import json_records, write_json, write_text
-from biodyn_ctrl.cli.option_checks import output_format
+from biodyn_ctrl.cli.option_checks import writes_json
 from biodyn_ctrl.cli.options import MODEL_OPTIONS, Option, json_option, out_option, plot_option
 from biodyn_ctrl.errors import BiodynError
 
@@ -81,19 +81,9 @@ def run(options) -> int:
     """
     if options.modes is not None and options.plot is None:
         raise BiodynError("--modes", options.modes, "applies to --plot only")
-    as_json = options.json
-    if options.out is not None:  # a .json --out is JSON; --json with a .txt one is refused
-        as_json = (
-            output_format(
-                "--out",
-                options.out,
-                OUT_FORMATS,
-                chosen="json" if options.json else None,
-                chosen_option="--json",
-                default="text",
-            )
-            == "json"
-        )
+    as_json = writes_json(
+        options, OUT_FORMATS, default="text"
+    )  # a .json --out is JSON; --json with a .txt one is refused
     model = common.load_model(options)  # looked up at call time, so tests can substitute a model
     if options.plot is not None:
         from biodyn_ctrl.plots.mode_plots import plot_modes

@@ -34,6 +34,7 @@ __all__ = [
     "warn_unused",
     "given",
     "output_format",
+    "writes_json",
     "check_excitation",
     "grid_step",
     "check_band",
@@ -209,6 +210,28 @@ def output_format(
     if default is None:
         raise BiodynError(option, str(path), f"cannot tell the format from the suffix; use one of {list(formats)}")
     return default
+
+
+def writes_json(options, formats: Mapping[str, str], default: str) -> bool:
+    """Whether a command with ``--json`` and ``--out`` writes JSON: ``--json``, or an ``--out`` ending in ``.json``.
+
+    ``--json`` with an ``--out`` of another format's suffix is refused (:func:`output_format`);
+    an ``--out`` whose suffix names no format is written as ``default``.
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace
+    >>> formats = {".json": "json", ".csv": "csv"}
+    >>> [writes_json(SimpleNamespace(json=j, out=o), formats, "csv") for j, o in
+    ...  [(True, None), (False, "f.json"), (False, "f.csv"), (True, "f")]]
+    [True, True, False, True]
+    """
+    if options.out is None:
+        return bool(options.json)
+    chosen = "json" if options.json else None
+    return (
+        output_format("--out", options.out, formats, chosen=chosen, chosen_option="--json", default=default) == "json"
+    )
 
 
 def check_excitation(options) -> None:
