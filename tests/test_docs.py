@@ -157,6 +157,24 @@ def test_api_pages_list_reexports_and_modules():
     assert "biodyn_ctrl.dynamics.files.tf_files" in api_stubs.public_modules("biodyn_ctrl")
 
 
+def test_sources_hold_no_control_characters():
+    """LaTeX written through a non-raw string loses its backslashes: ``\\nu`` becomes a newline and ``u``,
+    ``\\tilde`` a tab and ``ilde``, ``\\rho`` a carriage return. No text file of the docs or the package
+    holds such a character (the docs build renders them without a warning)."""
+    root = DOCS.parent
+    files = [*DOCS.rglob("*.md"), root / "README.md", *(root / "biodyn_ctrl").rglob("*.py")]
+    bad = re.compile(r"[\x00-\x09\x0b-\x1f]")  # a tab or a carriage return too
+    hits = [
+        f"{path.relative_to(root)}:{text[: m.start()].count(chr(10)) + 1}"
+        for path in files
+        for text in [path.open(encoding="utf-8", newline="").read()]
+        for m in bad.finditer(text)
+    ]
+    assert not hits, hits
+    broken = re.compile(r"\$[^$\n]*[(j]\nu[^$]*\$")  # a \\nu split into a newline inside inline math
+    assert not [str(path) for path in files if path.suffix == ".md" and broken.search(path.read_text("utf-8"))]
+
+
 def _pycon_blocks(markdown: str) -> list[tuple[int, str]]:
     """The ```pycon fenced blocks of a Markdown text, with their first line numbers."""
     blocks = []
