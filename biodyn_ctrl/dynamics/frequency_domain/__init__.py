@@ -7,6 +7,7 @@ Modules::
     grids         frequency_grid: the one grid builder (linear steps that fit, log points, resolved peaks)
     solve         the batched solve of state-space responses that keeps its digits
     refinement    the default route: modal form certified or refined to every value's 1e-8, solve as fallback
+    blocks        how that route splits its frequencies: blocks, and the threads that run them
     realisation   the exactly rescaled realisation it works on: velocity pairs, outputs by structure
     modal_certificate  its modal start, the bound on the start's error, one single-precision correction
     pole_residue  the modal route: poles, refined residues, one matrix product

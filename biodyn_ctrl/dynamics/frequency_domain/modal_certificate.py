@@ -136,14 +136,16 @@ class ModalInverse:
             dist = self.distances(nu)
         return self.g_norm + (self.vf @ dist).max(axis=0)
 
-    def factors(self, nu: np.ndarray) -> np.ndarray:
+    def factors(self, nu: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
         """``[S; Q; R]`` (``(n, F)``): a pair's ``S = f + f̄'``, ``Q = i(f − f')``, a real pole's ``1/(jν − λ)``.
 
         ``det = (jν − λ)(jν − λ̄) = (a + i b1)(a + i b2)``, ``a = −σ``, ``b1,2 = ν ∓ ω``: each factor
         to one rounding, so ``det`` and the factors are accurate to a few ε (complex-normwise).
+        ``out``: an ``(n, F)`` complex array to write them into (e.g. the first rows of the start's factors).
         """
         rp, rr = self.rp, self.rr
-        out = np.empty((2 * rp + rr, nu.size), complex)
+        if out is None:
+            out = np.empty((2 * rp + rr, nu.size), complex)
         lam = self.lam_p[:, None]
         s = (1j * nu)[None, :]
         det = s - lam
@@ -311,27 +313,35 @@ class ModalStart:
             out.append(np.moveaxis(vr[:, :, None] * hr[None, :, :], 1, 0))
         return np.concatenate(out)  # (n, rows, m)
 
-    def factors(self, fac: np.ndarray, s: np.ndarray) -> np.ndarray:
-        """Frequency factors ``(terms, F)``: ``[S; Q; R]`` (and ``s[S; Q; R]``), then ``1`` (and ``s``)."""
-        rows = [fac] + ([fac * s[None, :]] if self.two else [])
-        rows.append(np.ones((1, s.size), complex))
+    def factors(self, nu: np.ndarray) -> np.ndarray:
+        """Frequency factors ``(terms, F)``: ``[S; Q; R]`` (and ``s[S; Q; R]``), then ``1`` (and ``s``), ``s = jν``.
+
+        The first ``n`` rows are :meth:`ModalInverse.factors` (written in place, no copy).
+        """
+        n, f = self.n, nu.size
+        phi = np.empty((self.n_terms, f), complex)
+        fac = self.modal.factors(nu, out=phi[:n])
         if self.two:
-            rows.append(s[None, :].astype(complex))
-        return np.concatenate(rows)
+            np.multiply(fac, (1j * nu)[None, :], out=phi[n : 2 * n])
+            phi[-2] = 1.0
+            phi[-1] = 1j * nu
+        else:
+            phi[-1] = 1.0
+        return phi
 
     def full_inverse_norm(self, fl: np.ndarray) -> np.ndarray:
         """Bound on ``‖M̃‖∞`` over every row and column: ``‖|V|‖∞ ‖|Y|‖∞ max_l |f_l|`` (it multiplies ρ)."""
         return self.vy_norm * fl.max(axis=0)
 
-    def start(self, fac: np.ndarray, nu: np.ndarray, rho: np.ndarray, fl: np.ndarray):
+    def start(self, nu: np.ndarray, rho: np.ndarray, fl: np.ndarray):
         """``(u0, bound, φ)``: the start ``(|U|, m, F)``, a bound on its error (same shape), the factors.
 
-        ``fl`` is ``|f_l(ν)|`` (:meth:`ModalInverse.distances`).
+        ``fl`` is ``|f_l(ν)|`` (:meth:`ModalInverse.distances`); ``φ`` is :meth:`factors` (its first ``n``
+        rows are the modal inverse's ``[S; Q; R]``).
         """
         real, m = self.real, self.m
         f = nu.size
-        s = 1j * nu
-        phi = self.factors(fac, s)
+        phi = self.factors(nu)
         nU = real.U.size
         u = np.empty((nU * m, f), complex)
         np.matmul(self.start_res, np.ascontiguousarray(phi).view(float), out=u.view(float))
@@ -340,8 +350,7 @@ class ModalStart:
         basis[:half] = fl  # rounded up below by the inflation (|f| in float32: relative ε32)
         np.multiply(basis[:half], basis[:half], out=basis[half : 2 * half])
         basis[-1] = 1.0
-        bound = (self.cert32 @ basis).astype(float)  # (|U| m, F)
-        bound *= (self.cert_scale * self.cert_inflate)[:, None]
+        bound = np.multiply(self.cert32 @ basis, (self.cert_scale * self.cert_inflate)[:, None])  # (|U| m, F), double
         # + ρ/(1−ρ) ‖M̃ R‖∞ ≤ ρ/(1−ρ) ‖M̃‖∞ ‖R‖∞ (normwise; ρ is tiny)
         r_norm = self.r_const[0] + self.r_single[0] @ fl
         if self.two:
@@ -359,6 +368,18 @@ class ModalStart:
         out = (np.abs(self.start_res) @ np.abs(phi)) * gamma_s
         return out.reshape(self.real.U.size, self.m, phi.shape[1])
 
+    def prepare_correction(self) -> None:
+        """The correction's residues ``h = W R`` (``W`` times the residual's residues), once, in single precision."""
+        if self.hres32 is not None:
+            return
+        modal, m, n = self.modal, self.m, self.n
+        hres = np.einsum("kn,tnj->tkj", modal.W, self._resid)  # (terms, n, m)
+        scale = np.abs(hres).max(axis=(0, 1))
+        scale = np.where(scale > 0, 2.0 ** -np.round(np.log2(np.where(scale > 0, scale, 1.0))), 1.0)
+        self.col_scale = scale
+        self.hmax = (np.abs(hres) * scale[None, None, :]).max(axis=2).T.copy()  # (n, terms)
+        self.hres32 = (hres * scale[None, None, :]).reshape(self.n_terms, n * m).T.astype(np.float32).copy()
+
     def correct(self, u: np.ndarray, phi: np.ndarray, rho: np.ndarray):
         """One correction in single precision: ``(u1, β̂, β̂2)``, ``β̂ = ρ/(1−ρ)(‖dz‖∞ + N_M) + N_M`` (normwise).
 
@@ -368,13 +389,7 @@ class ModalStart:
         the caller adds that part of the start's certificate.
         """
         real, modal, m, n = self.real, self.modal, self.m, self.n
-        if self.hres32 is None:  # h = W R directly: residues W @ (residual residues), scaled per input (float32)
-            hres = np.einsum("kn,tnj->tkj", modal.W, self._resid)  # (terms, n, m)
-            scale = np.abs(hres).max(axis=(0, 1))
-            scale = np.where(scale > 0, 2.0 ** -np.round(np.log2(np.where(scale > 0, scale, 1.0))), 1.0)
-            self.col_scale = scale
-            self.hres32 = (hres * scale[None, None, :]).reshape(self.n_terms, n * m).T.astype(np.float32).copy()
-            self.hmax = (np.abs(hres) * scale[None, None, :]).max(axis=2).T.copy()  # (n, terms)
+        self.prepare_correction()
         f = phi.shape[1]
         phi32 = np.ascontiguousarray(phi, dtype=np.complex64)
         h = np.empty((n * m, f), np.complex64)

@@ -112,13 +112,25 @@ class OutputPlan:
             steps = self._steps
         else:
             steps = [(slot,) + self._step[self.where[int(r)]] for slot, r in enumerate(rows) if int(r) in self.where]
+        # on the real views (re, im interleaved), the same products as the complex ones, bit for bit:
+        # c·u, c·jν·u = (−cν Im u) + j(cν Re u), and c·(−ν²)·u on both parts
+        nu = s.imag
+        both = np.repeat(nu2, 2)
+        uf = u.view(float) if u.dtype == complex and u.flags.c_contiguous else None
         for slot, index, coef, power, k, d0, d1 in steps:  # a loop over output rows (not frequencies)
-            if power == 0:
-                np.multiply(u[index], coef, out=y[slot])
-            elif power == 1:
-                np.multiply(u[index], (coef * s)[None, :], out=y[slot])
-            else:  # a real factor (complex × real is cheaper than complex × complex)
-                np.multiply(u[index], (coef * nu2)[None, :], out=y[slot])
+            row = y[slot]
+            if uf is None or row.strides[-1] != row.itemsize:  # a strided output row: the complex products
+                factor = 1.0 if power == 0 else (s if power == 1 else nu2)
+                np.multiply(u[index], coef * factor, out=row)
+            else:
+                rf, ur = row.view(float), uf[index]
+                if power == 0:
+                    np.multiply(ur, coef, out=rf)
+                elif power == 1:
+                    np.multiply(ur[:, 1::2], -coef * nu, out=rf[:, 0::2])
+                    np.multiply(ur[:, 0::2], coef * nu, out=rf[:, 1::2])
+                else:
+                    np.multiply(ur, coef * both, out=rf)
             if d0:
                 y[slot] += self.mono_d0[k][:, None]
             if d1:

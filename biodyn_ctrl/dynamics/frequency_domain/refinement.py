@@ -16,24 +16,24 @@ value to ``rtol`` (default 1e-8) of itself:
 
 Every accepted value satisfies ``|y_p − y_p*| ≤ τ|y_p| + φ_p`` to first order, ``τ = rtol/4`` and
 ``φ_p`` the rounding bound of forming ``y_p = C z + D`` itself (zero for outputs that are a state,
-a velocity or an acceleration). No Python loop runs over frequencies: blocks of :data:`BLOCK`
-frequencies keep the work arrays in cache, the solve goes through chunks of :data:`SOLVE_CHUNK`,
-and the matrix products run on one BLAS thread where threadpoolctl is installed
-(:func:`single_thread`: on a busy machine an idle BLAS worker takes the core between the route's
-many small products). ``docs/theory.md`` (frequency routes) gives the derivation and the
+a velocity or an acceleration). No Python loop runs over frequencies: blocks of frequencies
+(:mod:`~biodyn_ctrl.dynamics.frequency_domain.blocks`) keep the work arrays in cache, each computing
+its own certificate, refinement and fallback; the blocks run side by side on as many threads as BLAS
+may use, each matrix product on one BLAS thread; the solve goes through chunks of :data:`SOLVE_CHUNK`. ``docs/theory.md`` (frequency routes) gives the derivation and the
 measurements.
 """
 
 from __future__ import annotations
 
-import contextlib
-import functools
+import concurrent.futures
+import itertools
 from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg
 
 from biodyn_ctrl.dynamics.eigenbasis import modal_basis
+from biodyn_ctrl.dynamics.frequency_domain.blocks import block_edges, route_workers, single_thread
 from biodyn_ctrl.dynamics.frequency_domain.modal_certificate import ModalInverse, ModalStart
 from biodyn_ctrl.dynamics.frequency_domain.realisation import (
     EPS,
@@ -64,34 +64,6 @@ MAX_CONTRACTION = 0.25
 
 #: Below this many frequencies the eigen-decomposition costs more than the solve saves: solve.
 MIN_FREQUENCIES = 16
-
-
-@functools.cache
-def _thread_controller():
-    """threadpoolctl's controller of the loaded BLAS libraries, made once (``None`` without threadpoolctl)."""
-    try:
-        import threadpoolctl
-    except ImportError:  # an optional speed-up: without it BLAS runs on its default threads
-        return None
-    return threadpoolctl.ThreadpoolController()
-
-
-def single_thread():
-    """A context in which BLAS runs on one thread (threadpoolctl), or a no-op without threadpoolctl.
-
-    The route makes some 40 small matrix products per block; with more than one BLAS thread the idle
-    workers spin between them and, on a busy machine, take the core (measured 7× slower on 2 loaded cores).
-
-    Examples
-    --------
-    >>> with single_thread():
-    ...     float(np.ones((2, 2)) @ np.ones(2) @ np.ones(2))
-    4.0
-    """
-    controller = _thread_controller()
-    if controller is None:
-        return contextlib.nullcontext()
-    return controller.limit(limits=1, user_api="blas")
 
 
 #: Distance ``|jω − λ|``, relative to ``|λ|``, below which a frequency lies on an undamped pole.
@@ -132,9 +104,6 @@ def refuse_on_poles(a_matrix: np.ndarray, omega: np.ndarray, poles: np.ndarray |
             "response is infinite; leave this frequency out",
         )
 
-
-#: Frequencies per block of the refinement (its work arrays, ~10 kB per frequency, stay in cache).
-BLOCK = 2048
 
 #: Frequencies per chunk of the batched LU solve (bounds its memory, ~ chunk·n²·16 bytes).
 SOLVE_CHUNK = 256
@@ -278,13 +247,19 @@ def _pure_ok(plan: OutputPlan, bound: np.ndarray, absu: np.ndarray, tau: float, 
     """Per frequency: every pure output's state has ``bound_i ≤ τ |u_i|`` (``bound`` ``(|U| or 1, m, F)``)."""
     ok = np.ones(nu.size, bool)
     static, moving_set = plan.pure_static, plan.pure_moving
+
+    def within(index):
+        if index.size == absu.shape[0]:  # every state (``index`` is sorted and unique): no copies
+            limit = np.multiply(absu, tau)
+            return np.less_equal(bound, limit, out=np.empty(limit.shape, bool)).all(axis=(0, 1))
+        b = bound[index] if bound.shape[0] > 1 else bound
+        return (b <= tau * absu[index]).all(axis=(0, 1))
+
     if static.size and np.array_equal(static, moving_set):  # the same states: one comparison
-        b = bound[static] if bound.shape[0] > 1 else bound
-        return (b <= tau * absu[static]).all(axis=(0, 1))
+        return within(static)
     for index, moving in ((static, False), (moving_set, True)):
         if index.size:
-            b = bound[index] if bound.shape[0] > 1 else bound
-            good = (b <= tau * absu[index]).all(axis=(0, 1))
+            good = within(index)
             ok &= (good | (nu == 0)) if moving else good
     return ok
 
@@ -325,8 +300,7 @@ def _refine(
     m = plan.m
     tau = rtol / 4.0
     route = np.full(nu.size, ROUTE_SOLVE, dtype=np.int8)
-    fac = modal.factors(nu)
-    u, bound0, phi = first.start(fac, nu, rho, fl)
+    u, bound0, phi = first.start(nu, rho, fl)
     zi, zj = real.zero
     u[zi, zj] = 0.0  # structural zeros are exact
 
@@ -433,11 +407,12 @@ def refined_response(
         raise BiodynError("rtol", rtol, "must be a number between 0 and 1")
     poles = np.linalg.eigvals(A) if A.size else np.zeros(0, complex)
     refuse_on_poles(A, omega, poles)
+    workers = route_workers(omega.size)
     with single_thread():
-        return _respond(A, B0, B1, C, D0, D1, omega, poles, rtol, force_solve, max_steps, no_fallback)
+        return _respond(A, B0, B1, C, D0, D1, omega, poles, rtol, force_solve, max_steps, no_fallback, workers)
 
 
-def _respond(A, B0, B1, C, D0, D1, omega, poles, rtol, force_solve, max_steps, no_fallback):
+def _respond(A, B0, B1, C, D0, D1, omega, poles, rtol, force_solve, max_steps, no_fallback, workers=1):
     nf = omega.size
     route = np.full(nf, ROUTE_SOLVE, dtype=np.int8)
     info = Diagnostics(route)
@@ -447,47 +422,65 @@ def _respond(A, B0, B1, C, D0, D1, omega, poles, rtol, force_solve, max_steps, n
     s_all = 1j * nu
     plan = real.outputs
     m = plan.m
-    u_all = np.empty((real.U.size, m, nf), complex)
     if A.shape[0] == 0:
-        return plan.evaluate(u_all, s_all), info
+        return plan.evaluate(np.empty((real.U.size, m, nf), complex), s_all), info
     if force_solve or nf < MIN_FREQUENCIES:
         info.reason = "solve asked for" if force_solve else f"fewer than {MIN_FREQUENCIES} frequencies"
+        u_all = np.empty((real.U.size, m, nf), complex)
         _solve(real, nu, u_all, np.arange(nf))
         return plan.evaluate(u_all, s_all), info
     basis = modal_basis(real.As)
     info.condition = basis.condition
     if not basis.condition <= MAX_CONDITION:  # defective (rigid body, critically damped pair) or NaN
         info.reason = f"eigenvalue condition {basis.condition:.3g} > {MAX_CONDITION:g}: no modal form"
+        u_all = np.empty((real.U.size, m, nf), complex)
         _solve(real, nu, u_all, np.arange(nf))
         return plan.evaluate(u_all, s_all), info
     modal = ModalInverse(real.As, basis, real.U, real.E)
+    first = ModalStart(real, modal)
+    first.prepare_correction()  # made once here, not raced for by the blocks
+    y = np.empty((plan.p, m, nf), complex)
+    info.rho = np.empty(nf)
+    edges = block_edges(nf, workers)
+    args = (real, modal, first, nu, s_all, y, route, info.rho, rtol, max_steps, no_fallback)
+    if workers > 1 and len(edges) > 2:
+        with concurrent.futures.ThreadPoolExecutor(workers) as pool:  # numpy and BLAS release the GIL
+            jobs = [pool.submit(_respond_block, lo, hi, *args) for lo, hi in itertools.pairwise(edges)]
+            for job in jobs:
+                job.result()
+    else:
+        for lo, hi in itertools.pairwise(edges):  # blocks of frequencies, so the work arrays stay in cache
+            _respond_block(lo, hi, *args)
+    info.reason = f"{int(np.sum(route == ROUTE_SOLVE))} of {nf} frequencies solved"
+    return y, info
+
+
+def _respond_block(lo, hi, real, modal, first, nu_all, s_all, y, route_all, rho_all, rtol, max_steps, no_fallback):
+    """Frequencies ``lo:hi``: the certificate's distances and ρ, the refined route, the solve where it fails."""
+    plan = real.outputs
+    nu, s = nu_all[lo:hi], s_all[lo:hi]
     fl = modal.distances(nu)
     rho = modal.rho(nu, fl)
-    info.rho = rho
-    first = ModalStart(real, modal)
-    todo = np.arange(nf) if no_fallback else np.flatnonzero(rho <= MAX_CONTRACTION)
-    y = np.empty((plan.p, m, nf), complex)
-    for start in range(0, todo.size, BLOCK):  # blocks of frequencies, so the work arrays stay in cache
-        block = todo[start : start + BLOCK]
-        u_block, route_block = _refine(
-            real, modal, first, nu[block], rho[block], fl[:, block], rtol, max_steps, no_fallback
-        )
-        route[block] = route_block
-        done = route_block != ROUTE_SOLVE
-        if done.all() and block[-1] - block[0] == block.size - 1:  # contiguous: the outputs go straight into y
-            plan.evaluate(u_block, s_all[block], out=y[:, :, block[0] : block[-1] + 1])
+    rho_all[lo:hi] = rho
+    route = route_all[lo:hi]
+    todo = np.arange(nu.size) if no_fallback else np.flatnonzero(rho <= MAX_CONTRACTION)
+    if todo.size:
+        u, route_todo = _refine(real, modal, first, nu[todo], rho[todo], fl[:, todo], rtol, max_steps, no_fallback)
+        route[todo] = route_todo
+        done = route_todo != ROUTE_SOLVE
+        if done.all() and todo.size == nu.size:  # every frequency: the outputs go straight into y
+            plan.evaluate(u, s, out=y[:, :, lo:hi])
         elif done.any():
-            y[:, :, block[done]] = plan.evaluate(np.ascontiguousarray(u_block[:, :, done]), s_all[block[done]])
+            keep = todo[done]
+            y[:, :, lo + keep] = plan.evaluate(np.ascontiguousarray(u[:, :, done]), s[keep])
     rest = np.flatnonzero(route == ROUTE_SOLVE)
     if rest.size:
-        u_rest = np.empty((real.U.size, m, rest.size), complex)
+        u_rest = np.empty((real.U.size, plan.m, rest.size), complex)
         _solve(real, nu[rest], u_rest, np.arange(rest.size))
-        if rest.size == nf:
-            plan.evaluate(u_rest, s_all, out=y)
+        if rest.size == nu.size:
+            plan.evaluate(u_rest, s, out=y[:, :, lo:hi])
         else:
-            y[:, :, rest] = plan.evaluate(u_rest, s_all[rest])
-    info.reason = f"{rest.size} of {nf} frequencies solved"
-    return y, info
+            y[:, :, lo + rest] = plan.evaluate(u_rest, s[rest])
 
 
 def refined_statespace_response(

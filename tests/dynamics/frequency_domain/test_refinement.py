@@ -17,6 +17,7 @@ from biodyn_ctrl import BiodynError, LumpedModel
 from biodyn_ctrl.design.blocks import seat
 from biodyn_ctrl.design.mounting import mount
 from biodyn_ctrl.dynamics.eigenbasis import modal_basis
+from biodyn_ctrl.dynamics.frequency_domain import blocks, refinement
 from biodyn_ctrl.dynamics.frequency_domain.biodynamic import base_drive, transmissibility
 from biodyn_ctrl.dynamics.frequency_domain.modal_certificate import ModalInverse, ModalStart
 from biodyn_ctrl.dynamics.frequency_domain.realisation import realise
@@ -271,7 +272,7 @@ def test_the_start_certificate_bounds_the_actual_error(excitation):
     modal = ModalInverse(real.As, modal_basis(real.As), real.U, real.E)
     nu = 2 * np.pi * np.geomspace(0.1, 1000.0, 1000) / real.omega0
     fl = modal.distances(nu)
-    u0, bound, _ = ModalStart(real, modal).start(modal.factors(nu), nu, modal.rho(nu, fl), fl)
+    u0, bound, _ = ModalStart(real, modal).start(nu, modal.rho(nu, fl), fl)
     lu = np.empty_like(u0)
     _solve(real, nu, lu, np.arange(nu.size))
     work = _Refiner(real, modal, nu, u0.shape[1])
@@ -282,3 +283,32 @@ def test_the_start_certificate_bounds_the_actual_error(excitation):
     measurable = error > 100 * np.abs(lu - reference)  # where the reference is much better than the start
     assert measurable.mean() > 0.1
     assert np.all(error[measurable] <= bound[measurable])
+
+
+def test_blocks_on_threads_give_the_values_of_one_thread(monkeypatch):
+    """The route's blocks run side by side on threads; the values and routes are those of one thread."""
+    model = bd.thesis_model()
+    omega = 2 * np.pi * np.geomspace(0.1, 1000.0, 6000)
+    system = to_statespace(model, "force", inputs=INPUTS)
+    results = {}
+    for workers in (1, 3):
+        monkeypatch.setattr(refinement, "route_workers", lambda frequencies, workers=workers: workers)
+        results[workers] = refined_statespace_response(*matrices(system), omega, diagnostics=True)
+    (one, info_one), (three, info_three) = results[1], results[3]
+    assert len(blocks.block_edges(omega.size, 3)) - 1 == 3  # three blocks, one per thread
+    assert pointwise(three, one) <= 1e-12  # the same products, up to how BLAS splits a block
+    assert np.all(np.isfinite(info_three.rho)) and np.allclose(info_three.rho, info_one.rho, rtol=1e-12, atol=0)
+    assert np.array_equal(info_three.route, info_one.route)
+    assert pointwise(three, force_truth(model, omega)) <= RTOL
+
+
+def test_threads_follow_the_blas_limit():
+    """As many threads as BLAS may use (at most the cores): one under a limit of one, and for short grids."""
+    threadpoolctl = pytest.importorskip("threadpoolctl")
+    with threadpoolctl.threadpool_limits(limits=1, user_api="blas"):
+        assert blocks.route_workers(100_000) == 1
+    assert blocks.route_workers(2 * blocks.MIN_BLOCK - 1) == 1
+    assert 1 <= blocks.route_workers(100_000) <= blocks.MAX_WORKERS
+    edges = blocks.block_edges(10_000, 2)
+    sizes = np.diff(edges)
+    assert edges[0] == 0 and edges[-1] == 10_000 and sizes.max() <= blocks.BLOCK and (len(sizes) % 2 == 0)

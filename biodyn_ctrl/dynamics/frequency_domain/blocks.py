@@ -1,0 +1,84 @@
+"""How the default frequency route splits its frequencies: blocks, and the threads that run them (issue 19).
+
+The route (:mod:`~biodyn_ctrl.dynamics.frequency_domain.refinement`) works on contiguous blocks of at
+most :data:`BLOCK` frequencies, so that its work arrays stay in cache, and runs the blocks side by side
+on :func:`route_workers` threads (numpy and BLAS release the GIL), each matrix product on one BLAS
+thread (:func:`single_thread`): threads that each run whole blocks do not wait for each other, while
+two BLAS threads inside each of the route's some 40 small products per block were up to 7× slower on a
+busy machine, where the idle BLAS worker spins between them (``docs/theory.md``, frequency routes).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import functools
+import os
+
+__all__ = ["BLOCK", "MIN_BLOCK", "MAX_WORKERS", "single_thread", "route_workers", "block_edges"]
+
+#: Frequencies per block of the refinement at most (its work arrays, ~10 kB per frequency, stay in cache).
+BLOCK = 2048
+
+#: Frequencies per block at least when the blocks are shared between threads.
+MIN_BLOCK = 512
+
+#: Threads the blocks run on at most (:func:`route_workers`).
+MAX_WORKERS = 4
+
+
+@functools.cache
+def _thread_controller():
+    """threadpoolctl's controller of the loaded BLAS libraries, made once (``None`` without threadpoolctl)."""
+    try:
+        import threadpoolctl
+    except ImportError:  # an optional speed-up: without it BLAS runs on its default threads
+        return None
+    return threadpoolctl.ThreadpoolController()
+
+
+def single_thread():
+    """A context in which BLAS runs on one thread (threadpoolctl), or a no-op without threadpoolctl.
+
+    The route makes some 40 small matrix products per block; with more than one BLAS thread the idle
+    workers spin between them and, on a busy machine, take the core (measured 7× slower on 2 loaded cores).
+
+    Examples
+    --------
+    >>> with single_thread():
+    ...     float(np.ones((2, 2)) @ np.ones(2) @ np.ones(2))
+    4.0
+    """
+    controller = _thread_controller()
+    if controller is None:
+        return contextlib.nullcontext()
+    return controller.limit(limits=1, user_api="blas")
+
+
+def route_workers(frequencies: int) -> int:
+    """Threads for the blocks of a route over ``frequencies``: as many as BLAS may use, at most the cores.
+
+    The blocks run side by side (numpy and BLAS release the GIL), each product on one BLAS thread, so
+    the route uses the cores BLAS would have used -- no more: ``OMP_NUM_THREADS=1`` (or
+    ``threadpoolctl.threadpool_limits(1)``, e.g. in a Dask worker) keeps it on one thread. Without
+    threadpoolctl it runs on one thread and leaves the products to BLAS.
+    """
+    controller = _thread_controller()
+    if controller is None or frequencies < 2 * MIN_BLOCK:
+        return 1
+    blas = [lib["num_threads"] for lib in controller.info() if lib.get("user_api") == "blas"]
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    return int(max(1, min(max(blas, default=1), cores, MAX_WORKERS, frequencies // MIN_BLOCK)))
+
+
+def block_edges(nf: int, workers: int = 1) -> list[int]:
+    """Edges of contiguous blocks of at most :data:`BLOCK` frequencies, as many as a multiple of ``workers``.
+
+    >>> block_edges(10000, 2)
+    [0, 1667, 3334, 5001, 6668, 8335, 10000]
+    >>> block_edges(100)
+    [0, 100]
+    """
+    count = -(-nf // BLOCK)
+    count = max(1, -(-count // workers) * workers if nf >= workers * MIN_BLOCK else count)
+    size = -(-nf // count)
+    return list(range(0, nf, size)) + [nf]
