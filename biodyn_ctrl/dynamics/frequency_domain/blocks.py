@@ -12,9 +12,22 @@ from __future__ import annotations
 
 import contextlib
 import functools
+import math
 import os
+import threading
 
-__all__ = ["BLOCK", "MIN_BLOCK", "MAX_WORKERS", "single_thread", "route_workers", "block_edges"]
+import numpy as np
+
+__all__ = [
+    "BLOCK",
+    "MIN_BLOCK",
+    "MAX_WORKERS",
+    "single_thread",
+    "route_workers",
+    "block_edges",
+    "Workspace",
+    "thread_workspaces",
+]
 
 #: Frequencies per block of the refinement at most (its work arrays, ~10 kB per frequency, stay in cache).
 BLOCK = 2048
@@ -82,3 +95,45 @@ def block_edges(nf: int, workers: int = 1) -> list[int]:
     count = max(1, -(-count // workers) * workers if nf >= workers * MIN_BLOCK else count)
     size = -(-nf // count)
     return list(range(0, nf, size)) + [nf]
+
+
+class Workspace:
+    """Work arrays that the blocks of one thread reuse, by name.
+
+    Fresh memory is paid for in page faults: glibc hands freed arrays of a few MB back to the system,
+    so a block that allocates its ~10 MB of work arrays anew touches new pages every time -- measured as
+    half the route's time on the standing body's apparent mass (27 ms against 13 ms with the arrays
+    kept). A buffer grows to the largest block and is handed out as a view of its first elements.
+
+    Examples
+    --------
+    >>> ws = Workspace()
+    >>> a = ws.take("u", (2, 3), complex)
+    >>> b = ws.take("u", (2, 2), complex)   # a smaller block: the same memory
+    >>> bool(np.shares_memory(a, b)), b.shape
+    (True, (2, 2))
+    """
+
+    def __init__(self):
+        self._flat: dict[str, np.ndarray] = {}
+
+    def take(self, name: str, shape: tuple, dtype=float) -> np.ndarray:
+        """An uninitialised array of ``shape`` and ``dtype``, the memory of the last one of that name if it fits."""
+        size, dtype = math.prod(shape), np.dtype(dtype)
+        flat = self._flat.get(name)
+        if flat is None or flat.size < size or flat.dtype != dtype:
+            flat = self._flat[name] = np.empty(max(size, 1), dtype)
+        return flat[:size].reshape(shape)
+
+
+def thread_workspaces():
+    """A function returning the calling thread's :class:`Workspace` (one per thread, for one route call)."""
+    local = threading.local()
+
+    def workspace() -> Workspace:
+        ws = getattr(local, "ws", None)
+        if ws is None:
+            ws = local.ws = Workspace()
+        return ws
+
+    return workspace

@@ -70,6 +70,11 @@ def dd_sub(x, y):
     return dd_add(x[0], x[1], -y[0], -y[1])
 
 
+def _take(ws, name: str, shape: tuple, dtype=float) -> np.ndarray:
+    """A work array from ``ws`` (a :class:`~biodyn_ctrl.dynamics.frequency_domain.blocks.Workspace`), or a new one."""
+    return np.empty(shape, dtype) if ws is None else ws.take(name, shape, dtype)
+
+
 # the modal inverse
 
 
@@ -121,22 +126,25 @@ class ModalInverse:
         self.t_pair = np.abs(self.T_U[:, :rp]) + np.abs(self.T_U[:, rp : 2 * rp])
         self.t_real = np.abs(self.T_U[:, 2 * rp :])
 
-    def distances(self, nu: np.ndarray) -> np.ndarray:
+    def distances(self, nu: np.ndarray, ws=None) -> np.ndarray:
         """``|f_l(ν)| = 1/|jν − λ_l|`` for the eigenvalues with ``Im λ ≥ 0`` (``(rp + rr, F)``; each bounds its
-        conjugate's for ν ≥ 0), in real arithmetic."""
+        conjugate's for ν ≥ 0), in real arithmetic. ``ws``: a work-array pool (:class:`~biodyn_ctrl.dynamics.
+        frequency_domain.blocks.Workspace`) to take the result from."""
         lr, li = self.lam_half.real[:, None], self.lam_half.imag[:, None]
-        d = nu[None, :] - li
+        d = _take(ws, "distances", (li.shape[0], nu.size), float)
+        np.subtract(nu[None, :], li, out=d)
         d *= d
         d += lr * lr
         np.sqrt(d, out=d)
         return np.divide(1.0, d, out=d)
 
-    def rho(self, nu: np.ndarray, dist: np.ndarray | None = None) -> np.ndarray:
+    def rho(self, nu: np.ndarray, dist: np.ndarray | None = None, ws=None) -> np.ndarray:
         if dist is None:
             dist = self.distances(nu)
-        return self.g_norm + (self.vf @ dist).max(axis=0)
+        product = np.matmul(self.vf, dist, out=_take(ws, "rho", (self.vf.shape[0], dist.shape[1]), float))
+        return self.g_norm + product.max(axis=0)
 
-    def factors(self, nu: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    def factors(self, nu: np.ndarray, out: np.ndarray | None = None, ws=None) -> np.ndarray:
         """``[S; Q; R]`` (``(n, F)``): a pair's ``S = f + f̄'``, ``Q = i(f − f')``, a real pole's ``1/(jν − λ)``.
 
         ``det = (jν − λ)(jν − λ̄) = (a + i b1)(a + i b2)``, ``a = −σ``, ``b1,2 = ν ∓ ω``: each factor
@@ -148,10 +156,13 @@ class ModalInverse:
             out = np.empty((2 * rp + rr, nu.size), complex)
         lam = self.lam_p[:, None]
         s = (1j * nu)[None, :]
-        det = s - lam
-        det *= s - lam.conj()  # (a + i b1)(a + i b2): each factor to one rounding
+        det = np.subtract(s, lam, out=_take(ws, "det", (rp, nu.size), complex))
+        other = np.subtract(s, lam.conj(), out=_take(ws, "det_other", (rp, nu.size), complex))
+        det *= other  # (a + i b1)(a + i b2): each factor to one rounding
         np.divide(1.0, det, out=out[rp : 2 * rp])  # 1/det
-        np.multiply(out[rp : 2 * rp], 2.0 * (s - lam.real), out=out[:rp])  # S = 2 (jν − σ)/det
+        np.subtract(s, lam.real, out=other)
+        other *= 2.0
+        np.multiply(out[rp : 2 * rp], other, out=out[:rp])  # S = 2 (jν − σ)/det
         out[rp : 2 * rp] *= -2.0 * lam.imag  # Q = −2ω/det
         if rr:
             np.divide(1.0, s - self.lam_r[:, None], out=out[2 * rp :])
@@ -313,14 +324,14 @@ class ModalStart:
             out.append(np.moveaxis(vr[:, :, None] * hr[None, :, :], 1, 0))
         return np.concatenate(out)  # (n, rows, m)
 
-    def factors(self, nu: np.ndarray) -> np.ndarray:
+    def factors(self, nu: np.ndarray, ws=None) -> np.ndarray:
         """Frequency factors ``(terms, F)``: ``[S; Q; R]`` (and ``s[S; Q; R]``), then ``1`` (and ``s``), ``s = jν``.
 
         The first ``n`` rows are :meth:`ModalInverse.factors` (written in place, no copy).
         """
         n, f = self.n, nu.size
-        phi = np.empty((self.n_terms, f), complex)
-        fac = self.modal.factors(nu, out=phi[:n])
+        phi = _take(ws, "phi", (self.n_terms, f), complex)
+        fac = self.modal.factors(nu, out=phi[:n], ws=ws)
         if self.two:
             np.multiply(fac, (1j * nu)[None, :], out=phi[n : 2 * n])
             phi[-2] = 1.0
@@ -333,7 +344,7 @@ class ModalStart:
         """Bound on ``‖M̃‖∞`` over every row and column: ``‖|V|‖∞ ‖|Y|‖∞ max_l |f_l|`` (it multiplies ρ)."""
         return self.vy_norm * fl.max(axis=0)
 
-    def start(self, nu: np.ndarray, rho: np.ndarray, fl: np.ndarray):
+    def start(self, nu: np.ndarray, rho: np.ndarray, fl: np.ndarray, ws=None):
         """``(u0, bound, φ)``: the start ``(|U|, m, F)``, a bound on its error (same shape), the factors.
 
         ``fl`` is ``|f_l(ν)|`` (:meth:`ModalInverse.distances`); ``φ`` is :meth:`factors` (its first ``n``
@@ -341,16 +352,19 @@ class ModalStart:
         """
         real, m = self.real, self.m
         f = nu.size
-        phi = self.factors(nu)
+        phi = self.factors(nu, ws)
         nU = real.U.size
-        u = np.empty((nU * m, f), complex)
-        np.matmul(self.start_res, np.ascontiguousarray(phi).view(float), out=u.view(float))
+        u = _take(ws, "u", (nU * m, f), complex)
+        np.matmul(self.start_res, phi.view(float), out=u.view(float))
         half = self.half
-        basis = np.empty((2 * half + 1, f), np.float32)
+        basis = _take(ws, "basis", (2 * half + 1, f), np.float32)
         basis[:half] = fl  # rounded up below by the inflation (|f| in float32: relative ε32)
         np.multiply(basis[:half], basis[:half], out=basis[half : 2 * half])
         basis[-1] = 1.0
-        bound = np.multiply(self.cert32 @ basis, (self.cert_scale * self.cert_inflate)[:, None])  # (|U| m, F), double
+        product = np.matmul(self.cert32, basis, out=_take(ws, "certificate", (nU * m, f), np.float32))
+        bound = np.multiply(
+            product, (self.cert_scale * self.cert_inflate)[:, None], out=_take(ws, "bound", (nU * m, f))
+        )
         # + ρ/(1−ρ) ‖M̃ R‖∞ ≤ ρ/(1−ρ) ‖M̃‖∞ ‖R‖∞ (normwise; ρ is tiny)
         r_norm = self.r_const[0] + self.r_single[0] @ fl
         if self.two:

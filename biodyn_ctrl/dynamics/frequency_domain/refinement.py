@@ -33,7 +33,7 @@ import numpy as np
 import scipy.linalg
 
 from biodyn_ctrl.dynamics.eigenbasis import modal_basis
-from biodyn_ctrl.dynamics.frequency_domain.blocks import block_edges, route_workers, single_thread
+from biodyn_ctrl.dynamics.frequency_domain.blocks import block_edges, route_workers, single_thread, thread_workspaces
 from biodyn_ctrl.dynamics.frequency_domain.modal_certificate import ModalInverse, ModalStart
 from biodyn_ctrl.dynamics.frequency_domain.realisation import (
     EPS,
@@ -243,15 +243,16 @@ class _Refiner:
         return real_matmul(modal.T_U, q)
 
 
-def _pure_ok(plan: OutputPlan, bound: np.ndarray, absu: np.ndarray, tau: float, nu: np.ndarray) -> np.ndarray:
+def _pure_ok(plan: OutputPlan, bound: np.ndarray, absu: np.ndarray, tau: float, nu: np.ndarray, ws=None) -> np.ndarray:
     """Per frequency: every pure output's state has ``bound_i ≤ τ |u_i|`` (``bound`` ``(|U| or 1, m, F)``)."""
     ok = np.ones(nu.size, bool)
     static, moving_set = plan.pure_static, plan.pure_moving
 
     def within(index):
         if index.size == absu.shape[0]:  # every state (``index`` is sorted and unique): no copies
-            limit = np.multiply(absu, tau)
-            return np.less_equal(bound, limit, out=np.empty(limit.shape, bool)).all(axis=(0, 1))
+            limit = np.multiply(absu, tau, out=None if ws is None else ws.take("limit", absu.shape))
+            passed = np.empty(limit.shape, bool) if ws is None else ws.take("passed", limit.shape, bool)
+            return np.less_equal(bound, limit, out=passed).all(axis=(0, 1))
         b = bound[index] if bound.shape[0] > 1 else bound
         return (b <= tau * absu[index]).all(axis=(0, 1))
 
@@ -291,23 +292,25 @@ def _refine(
     rtol: float,
     max_steps: int,
     no_fallback: bool,
+    ws=None,
 ):
     """Certified modal start, then up to two refinement steps where needed; ``(u, route)``.
 
-    ``route`` is :data:`ROUTE_SOLVE` where nothing passed (the caller solves there).
+    ``route`` is :data:`ROUTE_SOLVE` where nothing passed (the caller solves there). ``ws``: the thread's
+    :class:`~biodyn_ctrl.dynamics.frequency_domain.blocks.Workspace` (``u`` may be one of its arrays).
     """
     plan = real.outputs
     m = plan.m
     tau = rtol / 4.0
     route = np.full(nu.size, ROUTE_SOLVE, dtype=np.int8)
-    u, bound0, phi = first.start(nu, rho, fl)
+    u, bound0, phi = first.start(nu, rho, fl, ws)
     zi, zj = real.zero
     u[zi, zj] = 0.0  # structural zeros are exact
 
     def accept(u_, bound_, nu_, s_):
-        absu = np.abs(u_)
+        absu = np.abs(u_, out=None if ws is None else ws.take("abs_u", u_.shape))
         absu[zi, zj] = np.inf  # an exact zero passes
-        ok_ = _pure_ok(plan, bound_, absu, tau - EPS, nu_)
+        ok_ = _pure_ok(plan, bound_, absu, tau - EPS, nu_, ws)
         if plan.tested.size and ok_.any():
             sub = np.flatnonzero(ok_)
             ok_[sub] = _tested_ok(plan, u_[:, :, sub], s_[sub], nu_[sub], bound_[:, :, sub], tau)
@@ -442,7 +445,7 @@ def _respond(A, B0, B1, C, D0, D1, omega, poles, rtol, force_solve, max_steps, n
     y = np.empty((plan.p, m, nf), complex)
     info.rho = np.empty(nf)
     edges = block_edges(nf, workers)
-    args = (real, modal, first, nu, s_all, y, route, info.rho, rtol, max_steps, no_fallback)
+    args = (real, modal, first, nu, s_all, y, route, info.rho, rtol, max_steps, no_fallback, thread_workspaces())
     if workers > 1 and len(edges) > 2:
         with concurrent.futures.ThreadPoolExecutor(workers) as pool:  # numpy and BLAS release the GIL
             jobs = [pool.submit(_respond_block, lo, hi, *args) for lo, hi in itertools.pairwise(edges)]
@@ -455,17 +458,23 @@ def _respond(A, B0, B1, C, D0, D1, omega, poles, rtol, force_solve, max_steps, n
     return y, info
 
 
-def _respond_block(lo, hi, real, modal, first, nu_all, s_all, y, route_all, rho_all, rtol, max_steps, no_fallback):
+def _respond_block(
+    lo, hi, real, modal, first, nu_all, s_all, y, route_all, rho_all, rtol, max_steps, no_fallback, workspace
+):
     """Frequencies ``lo:hi``: the certificate's distances and ρ, the refined route, the solve where it fails."""
     plan = real.outputs
+    ws = workspace()  # this thread's work arrays, reused block after block
     nu, s = nu_all[lo:hi], s_all[lo:hi]
-    fl = modal.distances(nu)
-    rho = modal.rho(nu, fl)
+    fl = modal.distances(nu, ws)
+    rho = modal.rho(nu, fl, ws)
     rho_all[lo:hi] = rho
     route = route_all[lo:hi]
     todo = np.arange(nu.size) if no_fallback else np.flatnonzero(rho <= MAX_CONTRACTION)
+    if todo.size == nu.size:  # every frequency (the usual case): no copies
+        u, route_todo = _refine(real, modal, first, nu, rho, fl, rtol, max_steps, no_fallback, ws)
+    elif todo.size:
+        u, route_todo = _refine(real, modal, first, nu[todo], rho[todo], fl[:, todo], rtol, max_steps, no_fallback, ws)
     if todo.size:
-        u, route_todo = _refine(real, modal, first, nu[todo], rho[todo], fl[:, todo], rtol, max_steps, no_fallback)
         route[todo] = route_todo
         done = route_todo != ROUTE_SOLVE
         if done.all() and todo.size == nu.size:  # every frequency: the outputs go straight into y
