@@ -101,6 +101,20 @@ class OutputPlan:
         self._steps = sorted(
             ((int(self.mono_rows[k]),) + self._step[k] for k in range(self.mono_rows.size)), key=lambda step: step[1]
         )
+        # the monomial rows of each power at once where they are a run of rows on a run of states (a network's
+        # x_, v_, a_ outputs): one product per power instead of one per row
+        self._groups = []
+        for power in (0, 1, 2):
+            sel = np.flatnonzero(self.mono_power == power)
+            sel = sel[np.argsort(self.mono_rows[sel], kind="stable")]
+            rows, index = self.mono_rows[sel], self.mono_index[sel]
+            if sel.size and _is_run(rows) and _is_run(index):
+                run = (slice(int(rows[0]), int(rows[-1]) + 1), slice(int(index[0]), int(index[-1]) + 1))
+                self._groups.append((power,) + run + (self.mono_coef[sel][:, None, None],))
+            elif sel.size:
+                self._groups = None  # not runs: row by row
+                break
+        self._affine = [step for step in self._steps if step[5] or step[6]]
 
     def evaluate(self, u: np.ndarray, s: np.ndarray, rows: np.ndarray | None = None, out=None) -> np.ndarray:
         """Outputs ``rows`` (default all), ``(rows, m, F)``, of the reduced vector ``u`` (``(|U|, m, F)``)."""
@@ -117,20 +131,24 @@ class OutputPlan:
         nu = s.imag
         both = np.repeat(nu2, 2)
         uf = u.view(float) if u.dtype == complex and u.flags.c_contiguous else None
+        grouped = everything and self._groups is not None and uf is not None and y.strides[-1] == y.itemsize
+        if grouped:
+            yf = y.view(float)
+            for power, rows_run, index_run, coef in self._groups:  # at most three products per power
+                target, source = yf[rows_run], uf[index_run]
+                if power == 0:
+                    np.multiply(source, coef, out=target)
+                elif power == 1:
+                    cnu = coef * nu
+                    np.multiply(source[..., 1::2], -cnu, out=target[..., 0::2])
+                    np.multiply(source[..., 0::2], cnu, out=target[..., 1::2])
+                else:
+                    np.multiply(source, coef * both, out=target)
+            steps = self._affine  # the products are made: the monomial rows' constant parts below
         for slot, index, coef, power, k, d0, d1 in steps:  # a loop over output rows (not frequencies)
             row = y[slot]
-            if uf is None or row.strides[-1] != row.itemsize:  # a strided output row: the complex products
-                factor = 1.0 if power == 0 else (s if power == 1 else nu2)
-                np.multiply(u[index], coef * factor, out=row)
-            else:
-                rf, ur = row.view(float), uf[index]
-                if power == 0:
-                    np.multiply(ur, coef, out=rf)
-                elif power == 1:
-                    np.multiply(ur[:, 1::2], -coef * nu, out=rf[:, 0::2])
-                    np.multiply(ur[:, 0::2], coef * nu, out=rf[:, 1::2])
-                else:
-                    np.multiply(ur, coef * both, out=rf)
+            if not grouped:
+                _monomial(row, u, uf, index, coef, power, s, nu, nu2, both)
             if d0:
                 y[slot] += self.mono_d0[k][:, None]
             if d1:
@@ -212,6 +230,27 @@ class OutputPlan:
                 size += np.abs(self.dense_d1[pick])[:, :, None] * a
             out[dense_slots] = gamma * size
         return out
+
+
+def _monomial(row, u, uf, index, coef, power, s, nu, nu2, both) -> None:
+    """``row = coef s^power u[index]``: on the real views where both are contiguous, else the complex products."""
+    if uf is None or row.strides[-1] != row.itemsize:  # a strided output row
+        factor = 1.0 if power == 0 else (s if power == 1 else nu2)
+        np.multiply(u[index], coef * factor, out=row)
+        return
+    rf, ur = row.view(float), uf[index]
+    if power == 0:
+        np.multiply(ur, coef, out=rf)
+    elif power == 1:
+        np.multiply(ur[:, 1::2], -coef * nu, out=rf[:, 0::2])
+        np.multiply(ur[:, 0::2], coef * nu, out=rf[:, 1::2])
+    else:
+        np.multiply(ur, coef * both, out=rf)
+
+
+def _is_run(values: np.ndarray) -> bool:
+    """``values`` are ``v0, v0 + 1, …`` (a slice selects them without a copy)."""
+    return bool(values.size) and np.array_equal(values, np.arange(values[0], values[0] + values.size))
 
 
 def _pairs(As, B0, B1):
