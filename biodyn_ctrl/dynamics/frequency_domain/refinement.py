@@ -182,9 +182,9 @@ def check_finite(**matrices) -> None:
 class _Refiner:
     """The refinement steps on one set of frequencies, with work arrays reused across steps."""
 
-    def __init__(self, real: Realisation, modal: ModalInverse, nu: np.ndarray, m: int):
+    def __init__(self, real: Realisation, modal: ModalInverse, nu: np.ndarray, m: int, fac: np.ndarray | None = None):
         self.real, self.modal = real, modal
-        self.set_frequencies(nu)
+        self.set_frequencies(nu, fac)
         self.m = m
         E, U = real.E, real.U
         self.ident = bool(
@@ -193,9 +193,10 @@ class _Refiner:
             and np.array_equal(real.vel_in_E, np.arange(E.size))
         )  # a pure mechanical network
 
-    def set_frequencies(self, nu: np.ndarray) -> None:
+    def set_frequencies(self, nu: np.ndarray, fac: np.ndarray | None = None) -> None:
+        """Frequencies ``nu`` and their modal factors (:meth:`ModalInverse.factors`, made here unless given)."""
         self.nu, self.s = nu, 1j * nu
-        self.fac = self.modal.factors(nu)
+        self.fac = self.modal.factors(nu) if fac is None else fac
         real = self.real
         if real.P.size:
             self.nu2_alpha = (nu * nu)[None, :] / real.alpha[:, None]
@@ -326,24 +327,35 @@ def _refine(
     # step 1: the correction of the exact residual, in single precision
     todo = np.flatnonzero(~ok)
     delta_s = first.start_rounding(phi[:, todo])
-    u1, beta1, reach = first.correct(u[:, :, todo], phi[:, todo], rho[todo])
-    u1[zi, zj] = 0.0
-    ok1 = accept(u1, delta_s + beta1[None], nu[todo], s[todo])
-    u[:, :, todo] = u1
-    route[todo[ok1]] = ROUTE_STEP1
-    # a second step cannot pass where even its best case, ρ/(1−ρ) ρ ‖dz‖∞, exceeds τ|u_i| (pure outputs)
+    tried = np.ones(todo.size, bool)
+    if not no_fallback and not plan.tested.size:
+        # step 1 keeps the start's own rounding (its residual is that of the exact sum): where that alone
+        # exceeds τ|u_i| -- deep cancellation far above the modes -- go to step 2, which removes it
+        absu0 = np.abs(u[:, :, todo])
+        absu0[zi, zj] = np.inf
+        tried = _pure_ok(plan, delta_s, absu0, tau - EPS, nu[todo])
+    ok1 = np.zeros(todo.size, bool)
     hopeless = np.zeros(todo.size, bool)
-    if not no_fallback and not plan.tested.size and not ok1.all():
-        absu1 = np.abs(u1)
-        absu1[zi, zj] = np.inf
-        hopeless = ~ok1 & ~_pure_ok(plan, reach[None], absu1, tau, nu[todo])
+    if tried.any():
+        sub = todo[tried]
+        u1, beta1, reach = first.correct(u[:, :, sub], phi[:, sub], rho[sub])
+        u1[zi, zj] = 0.0
+        passed = accept(u1, delta_s[:, :, tried] + beta1[None], nu[sub], s[sub])
+        u[:, :, sub] = u1
+        ok1[tried] = passed
+        route[sub[passed]] = ROUTE_STEP1
+        # a second step cannot pass where even its best case, ρ/(1−ρ) ρ ‖dz‖∞, exceeds τ|u_i| (pure outputs)
+        if not no_fallback and not plan.tested.size and not passed.all():
+            absu1 = np.abs(u1)
+            absu1[zi, zj] = np.inf
+            hopeless[tried] = ~passed & ~_pure_ok(plan, reach[None], absu1, tau, nu[sub])
     if ok1.all() or max_steps == 1 or hopeless[~ok1].all():
         if no_fallback:
             route[todo[~ok1]] = ROUTE_STEP1
         return u, route
     # step 2: the direct residual of the stored iterate (double), which also removes the start's rounding
     todo = todo[~ok1 & ~hopeless]
-    work = _Refiner(real, modal, nu[todo], m)
+    work = _Refiner(real, modal, nu[todo], m, fac=phi[: first.n, todo])  # the start's factors, not made again
     rho_t = rho[todo]
     gamma = (real.As.shape[0] + 2) * EPS
     l0, l1, l2 = real.L_norms
