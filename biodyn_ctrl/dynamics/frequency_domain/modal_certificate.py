@@ -251,6 +251,7 @@ class ModalStart:
         for k, g in enumerate(consts):
             resid[terms + k] = g
         self.start_res = start.reshape(self.n_terms, real.U.size * m).T.copy()  # (|U| m, terms)
+        self.abs_start_res = np.abs(self.start_res)
         self._resid = resid  # the correction's residues are made when a correction is first needed
         self.hres32 = None
         # ---- the certificate's coefficients on [|f_l|, |f_l|², 1], per (state i in U, input j)
@@ -379,7 +380,7 @@ class ModalStart:
     def start_rounding(self, phi: np.ndarray) -> np.ndarray:
         """``γ |res| |φ|``: the rounding of the start's sum, componentwise, ``(|U|, m, F)``."""
         gamma_s = (self.n_terms + 8) * EPS
-        out = (np.abs(self.start_res) @ np.abs(phi)) * gamma_s
+        out = (self.abs_start_res @ np.abs(phi)) * gamma_s
         return out.reshape(self.real.U.size, self.m, phi.shape[1])
 
     def prepare_correction(self) -> None:
