@@ -70,6 +70,11 @@ def dd_sub(x, y):
     return dd_add(x[0], x[1], -y[0], -y[1])
 
 
+def _take(ws, name: str, shape: tuple, dtype=float) -> np.ndarray:
+    """A work array from ``ws`` (a :class:`~biodyn_ctrl.dynamics.frequency_domain.blocks.Workspace`), or a new one."""
+    return np.empty(shape, dtype) if ws is None else ws.take(name, shape, dtype)
+
+
 # the modal inverse
 
 
@@ -121,35 +126,43 @@ class ModalInverse:
         self.t_pair = np.abs(self.T_U[:, :rp]) + np.abs(self.T_U[:, rp : 2 * rp])
         self.t_real = np.abs(self.T_U[:, 2 * rp :])
 
-    def distances(self, nu: np.ndarray) -> np.ndarray:
+    def distances(self, nu: np.ndarray, ws=None) -> np.ndarray:
         """``|f_l(ν)| = 1/|jν − λ_l|`` for the eigenvalues with ``Im λ ≥ 0`` (``(rp + rr, F)``; each bounds its
-        conjugate's for ν ≥ 0), in real arithmetic."""
+        conjugate's for ν ≥ 0), in real arithmetic. ``ws``: a work-array pool (:class:`~biodyn_ctrl.dynamics.
+        frequency_domain.blocks.Workspace`) to take the result from."""
         lr, li = self.lam_half.real[:, None], self.lam_half.imag[:, None]
-        d = nu[None, :] - li
+        d = _take(ws, "distances", (li.shape[0], nu.size), float)
+        np.subtract(nu[None, :], li, out=d)
         d *= d
         d += lr * lr
         np.sqrt(d, out=d)
         return np.divide(1.0, d, out=d)
 
-    def rho(self, nu: np.ndarray, dist: np.ndarray | None = None) -> np.ndarray:
+    def rho(self, nu: np.ndarray, dist: np.ndarray | None = None, ws=None) -> np.ndarray:
         if dist is None:
             dist = self.distances(nu)
-        return self.g_norm + (self.vf @ dist).max(axis=0)
+        product = np.matmul(self.vf, dist, out=_take(ws, "rho", (self.vf.shape[0], dist.shape[1]), float))
+        return self.g_norm + product.max(axis=0)
 
-    def factors(self, nu: np.ndarray) -> np.ndarray:
+    def factors(self, nu: np.ndarray, out: np.ndarray | None = None, ws=None) -> np.ndarray:
         """``[S; Q; R]`` (``(n, F)``): a pair's ``S = f + f̄'``, ``Q = i(f − f')``, a real pole's ``1/(jν − λ)``.
 
         ``det = (jν − λ)(jν − λ̄) = (a + i b1)(a + i b2)``, ``a = −σ``, ``b1,2 = ν ∓ ω``: each factor
         to one rounding, so ``det`` and the factors are accurate to a few ε (complex-normwise).
+        ``out``: an ``(n, F)`` complex array to write them into (e.g. the first rows of the start's factors).
         """
         rp, rr = self.rp, self.rr
-        out = np.empty((2 * rp + rr, nu.size), complex)
+        if out is None:
+            out = np.empty((2 * rp + rr, nu.size), complex)
         lam = self.lam_p[:, None]
         s = (1j * nu)[None, :]
-        det = s - lam
-        det *= s - lam.conj()  # (a + i b1)(a + i b2): each factor to one rounding
+        det = np.subtract(s, lam, out=_take(ws, "det", (rp, nu.size), complex))
+        other = np.subtract(s, lam.conj(), out=_take(ws, "det_other", (rp, nu.size), complex))
+        det *= other  # (a + i b1)(a + i b2): each factor to one rounding
         np.divide(1.0, det, out=out[rp : 2 * rp])  # 1/det
-        np.multiply(out[rp : 2 * rp], 2.0 * (s - lam.real), out=out[:rp])  # S = 2 (jν − σ)/det
+        np.subtract(s, lam.real, out=other)
+        other *= 2.0
+        np.multiply(out[rp : 2 * rp], other, out=out[:rp])  # S = 2 (jν − σ)/det
         out[rp : 2 * rp] *= -2.0 * lam.imag  # Q = −2ω/det
         if rr:
             np.divide(1.0, s - self.lam_r[:, None], out=out[2 * rp :])
@@ -238,6 +251,7 @@ class ModalStart:
         for k, g in enumerate(consts):
             resid[terms + k] = g
         self.start_res = start.reshape(self.n_terms, real.U.size * m).T.copy()  # (|U| m, terms)
+        self.abs_start_res = np.abs(self.start_res)
         self._resid = resid  # the correction's residues are made when a correction is first needed
         self.hres32 = None
         # ---- the certificate's coefficients on [|f_l|, |f_l|², 1], per (state i in U, input j)
@@ -311,37 +325,47 @@ class ModalStart:
             out.append(np.moveaxis(vr[:, :, None] * hr[None, :, :], 1, 0))
         return np.concatenate(out)  # (n, rows, m)
 
-    def factors(self, fac: np.ndarray, s: np.ndarray) -> np.ndarray:
-        """Frequency factors ``(terms, F)``: ``[S; Q; R]`` (and ``s[S; Q; R]``), then ``1`` (and ``s``)."""
-        rows = [fac] + ([fac * s[None, :]] if self.two else [])
-        rows.append(np.ones((1, s.size), complex))
+    def factors(self, nu: np.ndarray, ws=None) -> np.ndarray:
+        """Frequency factors ``(terms, F)``: ``[S; Q; R]`` (and ``s[S; Q; R]``), then ``1`` (and ``s``), ``s = jν``.
+
+        The first ``n`` rows are :meth:`ModalInverse.factors` (written in place, no copy).
+        """
+        n, f = self.n, nu.size
+        phi = _take(ws, "phi", (self.n_terms, f), complex)
+        fac = self.modal.factors(nu, out=phi[:n], ws=ws)
         if self.two:
-            rows.append(s[None, :].astype(complex))
-        return np.concatenate(rows)
+            np.multiply(fac, (1j * nu)[None, :], out=phi[n : 2 * n])
+            phi[-2] = 1.0
+            phi[-1] = 1j * nu
+        else:
+            phi[-1] = 1.0
+        return phi
 
     def full_inverse_norm(self, fl: np.ndarray) -> np.ndarray:
         """Bound on ``‖M̃‖∞`` over every row and column: ``‖|V|‖∞ ‖|Y|‖∞ max_l |f_l|`` (it multiplies ρ)."""
         return self.vy_norm * fl.max(axis=0)
 
-    def start(self, fac: np.ndarray, nu: np.ndarray, rho: np.ndarray, fl: np.ndarray):
+    def start(self, nu: np.ndarray, rho: np.ndarray, fl: np.ndarray, ws=None):
         """``(u0, bound, φ)``: the start ``(|U|, m, F)``, a bound on its error (same shape), the factors.
 
-        ``fl`` is ``|f_l(ν)|`` (:meth:`ModalInverse.distances`).
+        ``fl`` is ``|f_l(ν)|`` (:meth:`ModalInverse.distances`); ``φ`` is :meth:`factors` (its first ``n``
+        rows are the modal inverse's ``[S; Q; R]``).
         """
         real, m = self.real, self.m
         f = nu.size
-        s = 1j * nu
-        phi = self.factors(fac, s)
+        phi = self.factors(nu, ws)
         nU = real.U.size
-        u = np.empty((nU * m, f), complex)
-        np.matmul(self.start_res, np.ascontiguousarray(phi).view(float), out=u.view(float))
+        u = _take(ws, "u", (nU * m, f), complex)
+        np.matmul(self.start_res, phi.view(float), out=u.view(float))
         half = self.half
-        basis = np.empty((2 * half + 1, f), np.float32)
+        basis = _take(ws, "basis", (2 * half + 1, f), np.float32)
         basis[:half] = fl  # rounded up below by the inflation (|f| in float32: relative ε32)
         np.multiply(basis[:half], basis[:half], out=basis[half : 2 * half])
         basis[-1] = 1.0
-        bound = (self.cert32 @ basis).astype(float)  # (|U| m, F)
-        bound *= (self.cert_scale * self.cert_inflate)[:, None]
+        product = np.matmul(self.cert32, basis, out=_take(ws, "certificate", (nU * m, f), np.float32))
+        bound = np.multiply(
+            product, (self.cert_scale * self.cert_inflate)[:, None], out=_take(ws, "bound", (nU * m, f))
+        )
         # + ρ/(1−ρ) ‖M̃ R‖∞ ≤ ρ/(1−ρ) ‖M̃‖∞ ‖R‖∞ (normwise; ρ is tiny)
         r_norm = self.r_const[0] + self.r_single[0] @ fl
         if self.two:
@@ -356,8 +380,20 @@ class ModalStart:
     def start_rounding(self, phi: np.ndarray) -> np.ndarray:
         """``γ |res| |φ|``: the rounding of the start's sum, componentwise, ``(|U|, m, F)``."""
         gamma_s = (self.n_terms + 8) * EPS
-        out = (np.abs(self.start_res) @ np.abs(phi)) * gamma_s
+        out = (self.abs_start_res @ np.abs(phi)) * gamma_s
         return out.reshape(self.real.U.size, self.m, phi.shape[1])
+
+    def prepare_correction(self) -> None:
+        """The correction's residues ``h = W R`` (``W`` times the residual's residues), once, in single precision."""
+        if self.hres32 is not None:
+            return
+        modal, m, n = self.modal, self.m, self.n
+        hres = np.einsum("kn,tnj->tkj", modal.W, self._resid)  # (terms, n, m)
+        scale = np.abs(hres).max(axis=(0, 1))
+        scale = np.where(scale > 0, 2.0 ** -np.round(np.log2(np.where(scale > 0, scale, 1.0))), 1.0)
+        self.col_scale = scale
+        self.hmax = (np.abs(hres) * scale[None, None, :]).max(axis=2).T.copy()  # (n, terms)
+        self.hres32 = (hres * scale[None, None, :]).reshape(self.n_terms, n * m).T.astype(np.float32).copy()
 
     def correct(self, u: np.ndarray, phi: np.ndarray, rho: np.ndarray):
         """One correction in single precision: ``(u1, β̂, β̂2)``, ``β̂ = ρ/(1−ρ)(‖dz‖∞ + N_M) + N_M`` (normwise).
@@ -368,13 +404,7 @@ class ModalStart:
         the caller adds that part of the start's certificate.
         """
         real, modal, m, n = self.real, self.modal, self.m, self.n
-        if self.hres32 is None:  # h = W R directly: residues W @ (residual residues), scaled per input (float32)
-            hres = np.einsum("kn,tnj->tkj", modal.W, self._resid)  # (terms, n, m)
-            scale = np.abs(hres).max(axis=(0, 1))
-            scale = np.where(scale > 0, 2.0 ** -np.round(np.log2(np.where(scale > 0, scale, 1.0))), 1.0)
-            self.col_scale = scale
-            self.hres32 = (hres * scale[None, None, :]).reshape(self.n_terms, n * m).T.astype(np.float32).copy()
-            self.hmax = (np.abs(hres) * scale[None, None, :]).max(axis=2).T.copy()  # (n, terms)
+        self.prepare_correction()
         f = phi.shape[1]
         phi32 = np.ascontiguousarray(phi, dtype=np.complex64)
         h = np.empty((n * m, f), np.complex64)

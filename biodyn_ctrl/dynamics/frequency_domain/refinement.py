@@ -16,24 +16,24 @@ value to ``rtol`` (default 1e-8) of itself:
 
 Every accepted value satisfies ``|y_p − y_p*| ≤ τ|y_p| + φ_p`` to first order, ``τ = rtol/4`` and
 ``φ_p`` the rounding bound of forming ``y_p = C z + D`` itself (zero for outputs that are a state,
-a velocity or an acceleration). No Python loop runs over frequencies: blocks of :data:`BLOCK`
-frequencies keep the work arrays in cache, the solve goes through chunks of :data:`SOLVE_CHUNK`,
-and the matrix products run on one BLAS thread where threadpoolctl is installed
-(:func:`single_thread`: on a busy machine an idle BLAS worker takes the core between the route's
-many small products). ``docs/theory.md`` (frequency routes) gives the derivation and the
+a velocity or an acceleration). No Python loop runs over frequencies: blocks of frequencies
+(:mod:`~biodyn_ctrl.dynamics.frequency_domain.blocks`) keep the work arrays in cache, each computing
+its own certificate, refinement and fallback; the blocks run side by side on as many threads as BLAS
+may use, each matrix product on one BLAS thread; the solve goes through chunks of :data:`SOLVE_CHUNK`. ``docs/theory.md`` (frequency routes) gives the derivation and the
 measurements.
 """
 
 from __future__ import annotations
 
-import contextlib
-import functools
+import concurrent.futures
+import itertools
 from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg
 
 from biodyn_ctrl.dynamics.eigenbasis import modal_basis
+from biodyn_ctrl.dynamics.frequency_domain.blocks import block_edges, route_workers, single_thread, thread_workspaces
 from biodyn_ctrl.dynamics.frequency_domain.modal_certificate import ModalInverse, ModalStart
 from biodyn_ctrl.dynamics.frequency_domain.realisation import (
     EPS,
@@ -64,34 +64,6 @@ MAX_CONTRACTION = 0.25
 
 #: Below this many frequencies the eigen-decomposition costs more than the solve saves: solve.
 MIN_FREQUENCIES = 16
-
-
-@functools.cache
-def _thread_controller():
-    """threadpoolctl's controller of the loaded BLAS libraries, made once (``None`` without threadpoolctl)."""
-    try:
-        import threadpoolctl
-    except ImportError:  # an optional speed-up: without it BLAS runs on its default threads
-        return None
-    return threadpoolctl.ThreadpoolController()
-
-
-def single_thread():
-    """A context in which BLAS runs on one thread (threadpoolctl), or a no-op without threadpoolctl.
-
-    The route makes some 40 small matrix products per block; with more than one BLAS thread the idle
-    workers spin between them and, on a busy machine, take the core (measured 7× slower on 2 loaded cores).
-
-    Examples
-    --------
-    >>> with single_thread():
-    ...     float(np.ones((2, 2)) @ np.ones(2) @ np.ones(2))
-    4.0
-    """
-    controller = _thread_controller()
-    if controller is None:
-        return contextlib.nullcontext()
-    return controller.limit(limits=1, user_api="blas")
 
 
 #: Distance ``|jω − λ|``, relative to ``|λ|``, below which a frequency lies on an undamped pole.
@@ -132,9 +104,6 @@ def refuse_on_poles(a_matrix: np.ndarray, omega: np.ndarray, poles: np.ndarray |
             "response is infinite; leave this frequency out",
         )
 
-
-#: Frequencies per block of the refinement (its work arrays, ~10 kB per frequency, stay in cache).
-BLOCK = 2048
 
 #: Frequencies per chunk of the batched LU solve (bounds its memory, ~ chunk·n²·16 bytes).
 SOLVE_CHUNK = 256
@@ -213,9 +182,9 @@ def check_finite(**matrices) -> None:
 class _Refiner:
     """The refinement steps on one set of frequencies, with work arrays reused across steps."""
 
-    def __init__(self, real: Realisation, modal: ModalInverse, nu: np.ndarray, m: int):
+    def __init__(self, real: Realisation, modal: ModalInverse, nu: np.ndarray, m: int, fac: np.ndarray | None = None):
         self.real, self.modal = real, modal
-        self.set_frequencies(nu)
+        self.set_frequencies(nu, fac)
         self.m = m
         E, U = real.E, real.U
         self.ident = bool(
@@ -224,9 +193,10 @@ class _Refiner:
             and np.array_equal(real.vel_in_E, np.arange(E.size))
         )  # a pure mechanical network
 
-    def set_frequencies(self, nu: np.ndarray) -> None:
+    def set_frequencies(self, nu: np.ndarray, fac: np.ndarray | None = None) -> None:
+        """Frequencies ``nu`` and their modal factors (:meth:`ModalInverse.factors`, made here unless given)."""
         self.nu, self.s = nu, 1j * nu
-        self.fac = self.modal.factors(nu)
+        self.fac = self.modal.factors(nu) if fac is None else fac
         real = self.real
         if real.P.size:
             self.nu2_alpha = (nu * nu)[None, :] / real.alpha[:, None]
@@ -274,17 +244,24 @@ class _Refiner:
         return real_matmul(modal.T_U, q)
 
 
-def _pure_ok(plan: OutputPlan, bound: np.ndarray, absu: np.ndarray, tau: float, nu: np.ndarray) -> np.ndarray:
+def _pure_ok(plan: OutputPlan, bound: np.ndarray, absu: np.ndarray, tau: float, nu: np.ndarray, ws=None) -> np.ndarray:
     """Per frequency: every pure output's state has ``bound_i ≤ τ |u_i|`` (``bound`` ``(|U| or 1, m, F)``)."""
     ok = np.ones(nu.size, bool)
     static, moving_set = plan.pure_static, plan.pure_moving
+
+    def within(index):
+        if index.size == absu.shape[0]:  # every state (``index`` is sorted and unique): no copies
+            limit = np.multiply(absu, tau, out=None if ws is None else ws.take("limit", absu.shape))
+            passed = np.empty(limit.shape, bool) if ws is None else ws.take("passed", limit.shape, bool)
+            return np.less_equal(bound, limit, out=passed).all(axis=(0, 1))
+        b = bound[index] if bound.shape[0] > 1 else bound
+        return (b <= tau * absu[index]).all(axis=(0, 1))
+
     if static.size and np.array_equal(static, moving_set):  # the same states: one comparison
-        b = bound[static] if bound.shape[0] > 1 else bound
-        return (b <= tau * absu[static]).all(axis=(0, 1))
+        return within(static)
     for index, moving in ((static, False), (moving_set, True)):
         if index.size:
-            b = bound[index] if bound.shape[0] > 1 else bound
-            good = (b <= tau * absu[index]).all(axis=(0, 1))
+            good = within(index)
             ok &= (good | (nu == 0)) if moving else good
     return ok
 
@@ -316,24 +293,25 @@ def _refine(
     rtol: float,
     max_steps: int,
     no_fallback: bool,
+    ws=None,
 ):
     """Certified modal start, then up to two refinement steps where needed; ``(u, route)``.
 
-    ``route`` is :data:`ROUTE_SOLVE` where nothing passed (the caller solves there).
+    ``route`` is :data:`ROUTE_SOLVE` where nothing passed (the caller solves there). ``ws``: the thread's
+    :class:`~biodyn_ctrl.dynamics.frequency_domain.blocks.Workspace` (``u`` may be one of its arrays).
     """
     plan = real.outputs
     m = plan.m
     tau = rtol / 4.0
     route = np.full(nu.size, ROUTE_SOLVE, dtype=np.int8)
-    fac = modal.factors(nu)
-    u, bound0, phi = first.start(fac, nu, rho, fl)
+    u, bound0, phi = first.start(nu, rho, fl, ws)
     zi, zj = real.zero
     u[zi, zj] = 0.0  # structural zeros are exact
 
     def accept(u_, bound_, nu_, s_):
-        absu = np.abs(u_)
+        absu = np.abs(u_, out=None if ws is None else ws.take("abs_u", u_.shape))
         absu[zi, zj] = np.inf  # an exact zero passes
-        ok_ = _pure_ok(plan, bound_, absu, tau - EPS, nu_)
+        ok_ = _pure_ok(plan, bound_, absu, tau - EPS, nu_, ws)
         if plan.tested.size and ok_.any():
             sub = np.flatnonzero(ok_)
             ok_[sub] = _tested_ok(plan, u_[:, :, sub], s_[sub], nu_[sub], bound_[:, :, sub], tau)
@@ -349,24 +327,35 @@ def _refine(
     # step 1: the correction of the exact residual, in single precision
     todo = np.flatnonzero(~ok)
     delta_s = first.start_rounding(phi[:, todo])
-    u1, beta1, reach = first.correct(u[:, :, todo], phi[:, todo], rho[todo])
-    u1[zi, zj] = 0.0
-    ok1 = accept(u1, delta_s + beta1[None], nu[todo], s[todo])
-    u[:, :, todo] = u1
-    route[todo[ok1]] = ROUTE_STEP1
-    # a second step cannot pass where even its best case, ρ/(1−ρ) ρ ‖dz‖∞, exceeds τ|u_i| (pure outputs)
+    tried = np.ones(todo.size, bool)
+    if not no_fallback and not plan.tested.size:
+        # step 1 keeps the start's own rounding (its residual is that of the exact sum): where that alone
+        # exceeds τ|u_i| -- deep cancellation far above the modes -- go to step 2, which removes it
+        absu0 = np.abs(u[:, :, todo])
+        absu0[zi, zj] = np.inf
+        tried = _pure_ok(plan, delta_s, absu0, tau - EPS, nu[todo])
+    ok1 = np.zeros(todo.size, bool)
     hopeless = np.zeros(todo.size, bool)
-    if not no_fallback and not plan.tested.size and not ok1.all():
-        absu1 = np.abs(u1)
-        absu1[zi, zj] = np.inf
-        hopeless = ~ok1 & ~_pure_ok(plan, reach[None], absu1, tau, nu[todo])
+    if tried.any():
+        sub = todo[tried]
+        u1, beta1, reach = first.correct(u[:, :, sub], phi[:, sub], rho[sub])
+        u1[zi, zj] = 0.0
+        passed = accept(u1, delta_s[:, :, tried] + beta1[None], nu[sub], s[sub])
+        u[:, :, sub] = u1
+        ok1[tried] = passed
+        route[sub[passed]] = ROUTE_STEP1
+        # a second step cannot pass where even its best case, ρ/(1−ρ) ρ ‖dz‖∞, exceeds τ|u_i| (pure outputs)
+        if not no_fallback and not plan.tested.size and not passed.all():
+            absu1 = np.abs(u1)
+            absu1[zi, zj] = np.inf
+            hopeless[tried] = ~passed & ~_pure_ok(plan, reach[None], absu1, tau, nu[sub])
     if ok1.all() or max_steps == 1 or hopeless[~ok1].all():
         if no_fallback:
             route[todo[~ok1]] = ROUTE_STEP1
         return u, route
     # step 2: the direct residual of the stored iterate (double), which also removes the start's rounding
     todo = todo[~ok1 & ~hopeless]
-    work = _Refiner(real, modal, nu[todo], m)
+    work = _Refiner(real, modal, nu[todo], m, fac=phi[: first.n, todo])  # the start's factors, not made again
     rho_t = rho[todo]
     gamma = (real.As.shape[0] + 2) * EPS
     l0, l1, l2 = real.L_norms
@@ -433,11 +422,12 @@ def refined_response(
         raise BiodynError("rtol", rtol, "must be a number between 0 and 1")
     poles = np.linalg.eigvals(A) if A.size else np.zeros(0, complex)
     refuse_on_poles(A, omega, poles)
+    workers = route_workers(omega.size)
     with single_thread():
-        return _respond(A, B0, B1, C, D0, D1, omega, poles, rtol, force_solve, max_steps, no_fallback)
+        return _respond(A, B0, B1, C, D0, D1, omega, poles, rtol, force_solve, max_steps, no_fallback, workers)
 
 
-def _respond(A, B0, B1, C, D0, D1, omega, poles, rtol, force_solve, max_steps, no_fallback):
+def _respond(A, B0, B1, C, D0, D1, omega, poles, rtol, force_solve, max_steps, no_fallback, workers=1):
     nf = omega.size
     route = np.full(nf, ROUTE_SOLVE, dtype=np.int8)
     info = Diagnostics(route)
@@ -447,47 +437,71 @@ def _respond(A, B0, B1, C, D0, D1, omega, poles, rtol, force_solve, max_steps, n
     s_all = 1j * nu
     plan = real.outputs
     m = plan.m
-    u_all = np.empty((real.U.size, m, nf), complex)
     if A.shape[0] == 0:
-        return plan.evaluate(u_all, s_all), info
+        return plan.evaluate(np.empty((real.U.size, m, nf), complex), s_all), info
     if force_solve or nf < MIN_FREQUENCIES:
         info.reason = "solve asked for" if force_solve else f"fewer than {MIN_FREQUENCIES} frequencies"
+        u_all = np.empty((real.U.size, m, nf), complex)
         _solve(real, nu, u_all, np.arange(nf))
         return plan.evaluate(u_all, s_all), info
     basis = modal_basis(real.As)
     info.condition = basis.condition
     if not basis.condition <= MAX_CONDITION:  # defective (rigid body, critically damped pair) or NaN
         info.reason = f"eigenvalue condition {basis.condition:.3g} > {MAX_CONDITION:g}: no modal form"
+        u_all = np.empty((real.U.size, m, nf), complex)
         _solve(real, nu, u_all, np.arange(nf))
         return plan.evaluate(u_all, s_all), info
     modal = ModalInverse(real.As, basis, real.U, real.E)
-    fl = modal.distances(nu)
-    rho = modal.rho(nu, fl)
-    info.rho = rho
     first = ModalStart(real, modal)
-    todo = np.arange(nf) if no_fallback else np.flatnonzero(rho <= MAX_CONTRACTION)
+    first.prepare_correction()  # made once here, not raced for by the blocks
     y = np.empty((plan.p, m, nf), complex)
-    for start in range(0, todo.size, BLOCK):  # blocks of frequencies, so the work arrays stay in cache
-        block = todo[start : start + BLOCK]
-        u_block, route_block = _refine(
-            real, modal, first, nu[block], rho[block], fl[:, block], rtol, max_steps, no_fallback
-        )
-        route[block] = route_block
-        done = route_block != ROUTE_SOLVE
-        if done.all() and block[-1] - block[0] == block.size - 1:  # contiguous: the outputs go straight into y
-            plan.evaluate(u_block, s_all[block], out=y[:, :, block[0] : block[-1] + 1])
+    info.rho = np.empty(nf)
+    edges = block_edges(nf, workers)
+    args = (real, modal, first, nu, s_all, y, route, info.rho, rtol, max_steps, no_fallback, thread_workspaces())
+    if workers > 1 and len(edges) > 2:
+        with concurrent.futures.ThreadPoolExecutor(workers) as pool:  # numpy and BLAS release the GIL
+            jobs = [pool.submit(_respond_block, lo, hi, *args) for lo, hi in itertools.pairwise(edges)]
+            for job in jobs:
+                job.result()
+    else:
+        for lo, hi in itertools.pairwise(edges):  # blocks of frequencies, so the work arrays stay in cache
+            _respond_block(lo, hi, *args)
+    info.reason = f"{int(np.sum(route == ROUTE_SOLVE))} of {nf} frequencies solved"
+    return y, info
+
+
+def _respond_block(
+    lo, hi, real, modal, first, nu_all, s_all, y, route_all, rho_all, rtol, max_steps, no_fallback, workspace
+):
+    """Frequencies ``lo:hi``: the certificate's distances and ρ, the refined route, the solve where it fails."""
+    plan = real.outputs
+    ws = workspace()  # this thread's work arrays, reused block after block
+    nu, s = nu_all[lo:hi], s_all[lo:hi]
+    fl = modal.distances(nu, ws)
+    rho = modal.rho(nu, fl, ws)
+    rho_all[lo:hi] = rho
+    route = route_all[lo:hi]
+    todo = np.arange(nu.size) if no_fallback else np.flatnonzero(rho <= MAX_CONTRACTION)
+    if todo.size == nu.size:  # every frequency (the usual case): no copies
+        u, route_todo = _refine(real, modal, first, nu, rho, fl, rtol, max_steps, no_fallback, ws)
+    elif todo.size:
+        u, route_todo = _refine(real, modal, first, nu[todo], rho[todo], fl[:, todo], rtol, max_steps, no_fallback, ws)
+    if todo.size:
+        route[todo] = route_todo
+        done = route_todo != ROUTE_SOLVE
+        if done.all() and todo.size == nu.size:  # every frequency: the outputs go straight into y
+            plan.evaluate(u, s, out=y[:, :, lo:hi])
         elif done.any():
-            y[:, :, block[done]] = plan.evaluate(np.ascontiguousarray(u_block[:, :, done]), s_all[block[done]])
+            keep = todo[done]
+            y[:, :, lo + keep] = plan.evaluate(np.ascontiguousarray(u[:, :, done]), s[keep])
     rest = np.flatnonzero(route == ROUTE_SOLVE)
     if rest.size:
-        u_rest = np.empty((real.U.size, m, rest.size), complex)
+        u_rest = np.empty((real.U.size, plan.m, rest.size), complex)
         _solve(real, nu[rest], u_rest, np.arange(rest.size))
-        if rest.size == nf:
-            plan.evaluate(u_rest, s_all, out=y)
+        if rest.size == nu.size:
+            plan.evaluate(u_rest, s, out=y[:, :, lo:hi])
         else:
-            y[:, :, rest] = plan.evaluate(u_rest, s_all[rest])
-    info.reason = f"{rest.size} of {nf} frequencies solved"
-    return y, info
+            y[:, :, lo + rest] = plan.evaluate(u_rest, s[rest])
 
 
 def refined_statespace_response(
