@@ -38,9 +38,10 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from biodyn_ctrl.errors import BiodynError, InputFileError
-from biodyn_ctrl.signals import UNITS, Signal, from_columns, split_label
+from biodyn_ctrl.exposure.records.csv_tables import bad_cell, csv_columns, csv_text, first_record, header_labels
+from biodyn_ctrl.signals import UNITS, Signal, from_columns
 
-if TYPE_CHECKING:  # pandas is imported by the readers: a missing file is refused without it
+if TYPE_CHECKING:  # pandas is imported by the Parquet reader only: CSV files are read without it
     import pandas as pd
 
 __all__ = [
@@ -75,7 +76,7 @@ EXAMPLES = ("tractor_field.csv.gz", "tractor_road.csv.gz")
 
 _RATE_ATTRIBUTES = ("fs", "sample_rate", "sampling_rate", "fs_hz")
 _UNIT_ATTRIBUTES = ("unit", "units")
-_NUMBER = re.compile(r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?(\.\d+)?\s*$")  # pandas adds .1 to a repeat
+_NUMBER = re.compile(r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?(\.\d+)?\s*$")  # a repeat gets .1
 
 
 def _unit(unit) -> str | None:
@@ -217,7 +218,7 @@ def read_signal(path, *, fs: float | None = None, calibration=None, names=None, 
 
 
 def _numbers(frame: pd.DataFrame, where: str, offset: int = 2) -> dict:
-    """Each column of a table of strings as finite floats, or a message naming the cell."""
+    """Each column of a table (a Parquet file's) as finite floats, or a message naming the cell."""
     import pandas as pd
 
     values = {}
@@ -227,23 +228,7 @@ def _numbers(frame: pd.DataFrame, where: str, offset: int = 2) -> dict:
         bad = ~np.isfinite(numbers)
         if bad.any():
             row = int(np.argmax(bad))
-            cell = cells.iloc[row]
-            line = row + offset
-            if cell == "" or cell.lower() in ("nan", "na", "null", "none"):
-                if split_label(label)[0].strip().lower() in ("time", "t"):
-                    raise InputFileError(
-                        where,
-                        f"column {label!r}",
-                        cell or "empty",
-                        f"missing time stamp in data row {row + 1} (line {line})",
-                    )
-                raise InputFileError(
-                    where,
-                    f"column {label!r}",
-                    cell or "empty",
-                    f"missing value (NaN) in data row {row + 1} (line {line}); fill or cut the gap",
-                )
-            raise InputFileError(where, f"column {label!r}", cell, f"not a number in data row {row + 1} (line {line})")
+            raise bad_cell(where, str(label), row, cells.iloc[row], offset)
         values[str(label)] = numbers
     return values
 
@@ -294,9 +279,10 @@ def read_csv(path, *, fs: float | None = None, unit: str | None = None) -> Signa
     """
     path, where = _existing(path)
     unit = _unit(unit)
-    frame = _csv_frame(path, where, header=0)
-    labels = [str(label) for label in frame.columns]
-    if labels and all(_NUMBER.match(label) for label in labels):
+    text = csv_text(path, where)
+    first = first_record(text, where)
+    labels = header_labels(first.fields)
+    if all(_NUMBER.match(label) for label in labels):
         if unit is None:
             raise InputFileError(
                 where,
@@ -305,33 +291,11 @@ def read_csv(path, *, fs: float | None = None, unit: str | None = None) -> Signa
                 "the first line holds numbers, not column labels: a file without a header needs "
                 "the unit of its columns (unit=, --unit m/s^2) and its sample rate (fs=, --fs)",
             )
-        frame = _csv_frame(path, where, header=None)
-        frame.columns = [f"ch{i + 1}" for i in range(frame.shape[1])]
-        return from_columns(_numbers(frame, where, offset=1), where, fs=fs, units=_labels_units(frame.columns, unit))
-    return from_columns(_numbers(frame, where), where, fs=fs, units=_labels_units(labels, unit))
-
-
-def _csv_frame(path: Path, where: str, header) -> pd.DataFrame:
-    import pandas as pd
-
-    try:
-        return pd.read_csv(
-            path,
-            comment="#",
-            dtype=str,
-            skipinitialspace=True,
-            keep_default_na=False,
-            compression="infer",
-            header=header,
-        )
-    except pd.errors.EmptyDataError:
-        raise InputFileError(
-            where, "file", "empty", "no header and no samples; expected e.g. 'time (s),a_z (m/s^2)'"
-        ) from None
-    except (pd.errors.ParserError, UnicodeDecodeError, EOFError, OSError, ValueError) as exc:
-        raise InputFileError(
-            where, "file", "unreadable", f"not a CSV table ({type(exc).__name__}: {exc})".replace("\n", " ")
-        ) from None
+        names = [f"ch{i + 1}" for i in range(len(labels))]
+        columns = csv_columns(text, first, names, where, header=False)
+        return from_columns(columns, where, fs=fs, units=_labels_units(names, unit))
+    columns = csv_columns(text, first, labels, where, header=True)
+    return from_columns(columns, where, fs=fs, units=_labels_units(labels, unit))
 
 
 def _optional(module: str, what: str, where: str):

@@ -1,0 +1,245 @@
+"""The CSV reader without pandas (issue 19) against the pandas reading it replaced, and each refusal word for word.
+
+The reference is the old reading written out here: ``pandas.read_csv`` of strings (comments,
+skipped initial spaces, no NA guessing), ``pandas.to_numeric`` of each stripped column, the
+same :func:`~biodyn_ctrl.signals.from_columns`. For ordinary decimal text the two must give
+the same labels, units, rates and the same floats bit for bit.
+"""
+
+import gzip
+import re
+
+import numpy as np
+import pytest
+
+from biodyn_ctrl.errors import InputFileError
+from biodyn_ctrl.exposure.records import csv_tables
+from biodyn_ctrl.exposure.records.csv_tables import header_labels
+from biodyn_ctrl.exposure.records.signal_files import read_csv, read_signal
+from biodyn_ctrl.signals import from_columns
+
+_NUMBER = re.compile(r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?(\.\d+)?\s*$")
+
+
+def pandas_reading(path, fs=None, unit=None):
+    """The reading before issue 19: pandas tokenises, pandas.to_numeric converts."""
+    import pandas as pd
+
+    def frame(header):
+        return pd.read_csv(
+            path,
+            comment="#",
+            dtype=str,
+            skipinitialspace=True,
+            keep_default_na=False,
+            compression="infer",
+            header=header,
+        )
+
+    table = frame(0)
+    labels = [str(label) for label in table.columns]
+    if all(_NUMBER.match(label) for label in labels):
+        table = frame(None)
+        table.columns = labels = [f"ch{i + 1}" for i in range(table.shape[1])]
+    columns = {
+        label: pd.to_numeric(table[label].astype(str).str.strip(), errors="raise").to_numpy(dtype=float)
+        for label in labels
+    }
+    return from_columns(columns, str(path), fs=fs, units=None if unit is None else dict.fromkeys(labels, unit))
+
+
+def _record(n=2000, seed=0):
+    rng = np.random.default_rng(seed)
+    t = np.arange(n) / 500.0
+    return t, rng.normal(0.0, 1.0, (n, 3)) * 10.0 ** rng.integers(-6, 4, (n, 3))
+
+
+def _rows(fmt, n=2000, seed=0, sep=","):
+    t, x = _record(n, seed)
+    return "\n".join(f"{ti:.6f}" + "".join(sep + (fmt % float(v)) for v in row) for ti, row in zip(t, x)) + "\n"
+
+
+HEADER = "time (s),a_x (m/s^2),a_y [g],a_z_mm/s^2\n"
+
+FILES = {
+    "6 significant digits": (HEADER + _rows("%.6g"), {}),
+    "9 decimals": (HEADER + _rows("%.9f"), {}),
+    "17 significant digits": (HEADER + _rows("%.17g"), {}),
+    "shortest repr": (HEADER + _rows("%r"), {}),
+    "exponents": (HEADER + _rows("%.4E"), {}),
+    "comment lines and inline comments": (
+        "# seat, run 3\n# fs = 500 Hz\n"
+        + HEADER.replace("\n", " # units in SI\n")
+        + _rows("%.6g").replace("\n", " # ok\n", 5),
+        {},
+    ),
+    "leading spaces": (HEADER.replace(",", ", ") + _rows("%.6g", sep=",   "), {}),
+    "blank lines and lines of spaces": ("\n" + HEADER + "\n   \n" + _rows("%.6g").replace("\n", "\n\n", 3), {}),
+    "CRLF line ends, no final line end": ((HEADER + _rows("%.6g")).replace("\n", "\r\n").rstrip(), {}),
+    "quoted cells": (
+        '"time (s)","a_x (m/s^2)","a_y [g]","a_z_mm/s^2"\n' + re.sub(r"([^,\n]+)", r'"\1"', _rows("%.6g")),
+        {},
+    ),
+    "a space before a quote": ('time (s), "a_x (m/s^2)"\n0, "1.5"\n0.002, "-2.25e-3"\n0.004,3\n', {}),
+    "byte-order mark": ("\ufeff" + HEADER + _rows("%.6g", n=50), {}),
+    "labels without units": ("t,ax,ay,az\n" + _rows("%.6g"), {"unit": "g"}),
+    "repeated and empty labels": ("t,ax,ax,\n" + _rows("%.6g"), {"unit": "m/s^2"}),
+    "no header": (_rows("%.8g"), {"unit": "mm/s^2", "fs": 500.0}),
+    "no header, leading spaces and a comment": ("# raw\n" + _rows("%.8g", sep=", "), {"unit": "g", "fs": 500.0}),
+    "integers": ("t,a_z_g\n" + "\n".join(f"{i},{(-1) ** i * i * 7}" for i in range(300)) + "\n", {}),
+}
+
+
+def _write(tmp_path, name, text, gz=False):
+    path = tmp_path / (name.replace(" ", "_").replace(",", "") + (".csv.gz" if gz else ".csv"))
+    data = text.encode("utf-8")
+    path.write_bytes(gzip.compress(data) if gz else data)
+    return path
+
+
+@pytest.mark.parametrize("gz", [False, True], ids=["csv", "csv.gz"])
+@pytest.mark.parametrize("name", list(FILES))
+def test_the_reader_agrees_with_the_pandas_reading(tmp_path, name, gz):
+    text, options = FILES[name]
+    path = _write(tmp_path, name, text, gz)
+    new, old = read_csv(path, **options), pandas_reading(path, **options)
+    assert list(new.data.columns) == list(old.data.columns) and new.units == old.units
+    assert new.fs == old.fs and new.t0 == old.t0 and new.n_samples == old.n_samples
+    for column in old.data.columns:
+        assert new.column(column).tobytes() == old.column(column).tobytes(), column  # bit for bit
+
+
+def test_a_header_is_labelled_as_pandas_labels_it():
+    import io
+
+    import pandas as pd
+
+    for header in ("a,a,b,b,b", "a,a,a.1", "a,a,a.3,a.1,a.2,a,a", ",Unnamed: 0,,Unnamed: 2", "t, ,x,x", "x,x.1,x,,"):
+        expected = list(pd.read_csv(io.StringIO(header + "\n"), dtype=str, skipinitialspace=True).columns)
+        fields = next(csv_tables._records(header + "\n")).fields
+        assert header_labels(fields) == expected, header
+
+
+def test_an_ordinary_file_is_parsed_in_one_numpy_call(tmp_path, monkeypatch):
+    """The good path has no Python loop over samples: the record-by-record scan is the error path only."""
+    path = _write(tmp_path, "seat", FILES["comment lines and inline comments"][0])
+
+    def scan(*args, **kwargs):
+        raise AssertionError("the Python scan ran on a well-formed file")
+
+    monkeypatch.setattr(csv_tables, "_scanned_columns", scan)
+    assert read_csv(path).n_samples == 2000
+    with pytest.raises(AssertionError, match="Python scan"):
+        read_csv(_write(tmp_path, "bad", HEADER + "0,1,2,x\n0.002,1,2,3\n"))
+
+
+def _message(path, text):
+    return f"{path}: {text}"
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("time (s),a_z (m/s^2)\n0,1\nfoo,bar\n", "column 'time (s)' = 'foo': not a number in data row 2 (line 3)"),
+        ("t,a_z_g\n0,1\n0.002,abc\n", "column 'a_z_g' = 'abc': not a number in data row 2 (line 3)"),
+        ("t,a_z_g\n0,1\n0.002,  1 2 \n", "column 'a_z_g' = '1 2': not a number in data row 2 (line 3)"),
+        ("t,a_z_g\n0,1\n0.002,inf\n", "column 'a_z_g' = 'inf': not a number in data row 2 (line 3)"),
+        ("t,a_z_g\n0,1\n0.002,1e999\n", "column 'a_z_g' = '1e999': not a number in data row 2 (line 3)"),
+        ("t,a_z_g\n0,1\n0.002,1_000\n", "column 'a_z_g' = '1_000': not a number in data row 2 (line 3)"),
+        ("t,a_z_g\n0,1\n0.002,0x1F\n", "column 'a_z_g' = '0x1F': not a number in data row 2 (line 3)"),
+        ("t,a_z_g\n0,1\n0.002,\u22121\n", "column 'a_z_g' = '\u22121': not a number in data row 2 (line 3)"),
+        (
+            "t,a_z_g\n0,1\n0.002,NaN\n",
+            "column 'a_z_g' = 'NaN': missing value (NaN) in data row 2 (line 3); fill or cut the gap",
+        ),
+        (
+            "t,a_z_g\n0,1\n0.002,null\n0.004,1\n",
+            "column 'a_z_g' = 'null': missing value (NaN) in data row 2 (line 3); fill or cut the gap",
+        ),
+        (
+            "t,a_z_g\n0,1\n0.002,\n",
+            "column 'a_z_g' = 'empty': missing value (NaN) in data row 2 (line 3); fill or cut the gap",
+        ),
+        (
+            "t,a_z_g\n0,1\n0.002\n",
+            "column 'a_z_g' = 'empty': missing value (NaN) in data row 2 (line 3); fill or cut the gap",
+        ),
+        ("t,a_z_g\n0,1\n,2\n", "column 't' = 'empty': missing time stamp in data row 2 (line 3)"),
+        ("time_s,a_z_g\n0,1\nNone,2\n", "column 'time_s' = 'None': missing time stamp in data row 2 (line 3)"),
+        # the leftmost column holding a bad cell is named, at its first bad row
+        ("t,a_x_g,a_z_g\n0,1,x\n0.002,y,1\n", "column 'a_x_g' = 'y': not a number in data row 2 (line 3)"),
+        ("0.1,0.0\n0.2,x\n", "column 'ch2' = 'x': not a number in data row 2 (line 2)"),
+        ("0.1,0.0\n0.2\n", "column 'ch2' = 'empty': missing value (NaN) in data row 2 (line 2); fill or cut the gap"),
+        (
+            "t,a_z_g\n0,1\n0.002,2,3\n",
+            "file = 'unreadable': not a CSV table (line 3 has 3 fields, the header 2; check the commas)",
+        ),
+        # pandas took the first column of this one as its index and read a_z as time: now refused
+        (
+            "t,a_z_g\n0,1,2\n0.002,2,3\n",
+            "file = 'unreadable': not a CSV table (line 2 has 3 fields, the header 2; check the commas)",
+        ),
+        (
+            "0.1,0.0\n0.2,0,1\n",
+            "file = 'unreadable': not a CSV table (line 2 has 3 fields, the first line 2; check the commas)",
+        ),
+        ('t,a_z_g\n0,1\n0.002,"2\n', "file = 'unreadable': not a CSV table (a quote opened in line 3 is never closed)"),
+        ('t,"a_z_g\n0,1\n', "file = 'unreadable': not a CSV table (a quote opened in line 1 is never closed)"),
+        ("", "file = 'empty': no header and no samples; expected e.g. 'time (s),a_z (m/s^2)'"),
+        ("# only\n\n  # comments\n", "file = 'empty': no header and no samples; expected e.g. 'time (s),a_z (m/s^2)'"),
+        ("t,a_z_g\n0,1\n", "samples = 1: need at least 2 rows of samples"),
+    ],
+)
+def test_broken_text_is_refused_naming_the_cell(tmp_path, text, expected):
+    for gz in (False, True):
+        path = _write(tmp_path, "broken", text, gz)
+        unit = {"unit": "g", "fs": 100.0} if text[:1].isdigit() else {}
+        with pytest.raises(InputFileError) as info:
+            read_signal(path, **unit)
+        assert str(info.value) == _message(path, expected)
+
+
+def test_a_bad_cell_deep_in_a_long_record_is_named(tmp_path):
+    """The numpy call fails; the scan finds the cell: row and line counted as the pandas reading did."""
+    rows = _rows("%.6g", n=30000).split("\n")
+    rows[20000] = rows[20000].rsplit(",", 1)[0] + ",12.5.3"
+    path = _write(tmp_path, "long", "# a comment\n" + HEADER + "\n".join(rows))
+    with pytest.raises(InputFileError) as info:
+        read_csv(path)
+    assert str(info.value) == _message(
+        path, "column 'a_z_mm/s^2' = '12.5.3': not a number in data row 20001 (line 20002)"
+    )
+
+
+@pytest.mark.parametrize(
+    "data, words",
+    [
+        (b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR", "UnicodeDecodeError"),
+        (
+            "t,a_z (m/s\xb2)\n0,1\n0.002,2\n".encode("latin-1"),
+            "UnicodeDecodeError: 'utf-8' codec can't decode byte 0xb2",
+        ),
+        (b"t,a_z_g\n0,1\n0.002,2\x00\n", "a NUL byte in line 3: a binary file"),
+    ],
+)
+def test_binary_and_undecodable_files_are_unreadable(tmp_path, data, words):
+    path = tmp_path / "binary.csv"
+    path.write_bytes(data)
+    with pytest.raises(InputFileError) as info:
+        read_csv(path)
+    assert str(info.value).startswith(f"{path}: file = 'unreadable': not a CSV table (") and words in str(info.value)
+
+
+def test_broken_gzip_streams_are_unreadable(tmp_path):
+    whole = gzip.compress((HEADER + _rows("%.6g")).encode())
+    cases = {
+        "truncated": whole[: len(whole) // 2],
+        "not gzip": b"time (s),a_z_g\n0,1\n",
+        "bad crc": whole[:-8] + b"\0" * 8,
+    }
+    for name, data in cases.items():
+        path = tmp_path / f"{name.replace(' ', '_')}.csv.gz"
+        path.write_bytes(data)
+        with pytest.raises(InputFileError, match=r"file = 'unreadable': not a CSV table \(\w+") as info:
+            read_signal(path)
+        assert str(info.value).startswith(str(path)), name
