@@ -147,11 +147,12 @@ def run(options) -> int:
         input raises :class:`~biodyn_ctrl.errors.BiodynError` (status 2).
     """
     from biodyn_ctrl.dynamics.files.measured_files import quantity_key, read_measured
+
+    data = read_measured(options.data)  # a missing or broken file is refused before the fitting modules load
     from biodyn_ctrl.dynamics.frequency_domain.biodynamic import segment_of
     from biodyn_ctrl.studies.fitting import check_data, check_parameters, fit
     from biodyn_ctrl.validation import figure_path
 
-    data = read_measured(options.data)
     quantity = data.quantity if options.quantity is None else quantity_key(options.quantity)
     if quantity != data.quantity:
         raise BiodynError(
