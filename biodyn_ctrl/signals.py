@@ -22,7 +22,8 @@ files).
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -30,7 +31,7 @@ import numpy as np
 from biodyn_ctrl.errors import BiodynError, InputFileError, did_you_mean
 from biodyn_ctrl.validation import sample_rate
 
-if TYPE_CHECKING:  # pandas is imported where a Signal is made: a file refused before needs none of it
+if TYPE_CHECKING:  # pandas is imported by Signal.data only: reading and evaluating a record need none of it
     import pandas as pd
 
 __all__ = [
@@ -74,16 +75,32 @@ _TIME_NAMES = ("time", "t")
 _LABEL = re.compile(r"^\s*(?P<name>[^(\[]*?)\s*[(\[]\s*(?P<unit>[^)\]]*?)\s*[)\]]\s*$")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False, init=False)
 class Signal:
     """A uniformly sampled multi-channel signal in SI units.
+
+    Parameters
+    ----------
+    fs : float
+        Sample rate, Hz.
+    data : mapping of str to 1-D array, or pandas.DataFrame
+        One column per channel (named without the unit, e.g. ``"a_z"``), values in SI.
+    units : dict, optional
+        Column name -> SI unit.
+    t0 : float
+        Time of the first sample, s.
+    source : str
+        File name, or ``"<array>"``.
 
     Attributes
     ----------
     fs : float
         Sample rate, Hz.
+    names : tuple of str
+        The channels' names, in order.
     data : pandas.DataFrame
-        One column per channel (named without the unit, e.g. ``"a_z"``), values in SI.
+        One column per channel, values in SI. Made on first use from the columns: reading
+        a record and evaluating it (:meth:`column`) needs no pandas (issue 19, start-up).
     units : dict
         Column name -> SI unit (``"m/s^2"``, ``"rad/s^2"``, ``"m/s"``, ``"m"``, ``"N"``).
     t0 : float
@@ -93,15 +110,51 @@ class Signal:
     """
 
     fs: float
-    data: pd.DataFrame
-    units: dict = field(default_factory=dict)
-    t0: float = 0.0
-    source: str = "<array>"
+    units: dict
+    t0: float
+    source: str
+
+    def __init__(self, fs: float, data, units: dict | None = None, t0: float = 0.0, source: str = "<array>"):
+        columns = frame = None
+        if isinstance(data, Mapping):
+            columns = {}
+            for name, values in data.items():
+                view = np.asarray(values, dtype=float).view()
+                view.flags.writeable = False  # as pandas' copy-on-write gives it; the caller's array stays as it was
+                columns[str(name)] = view
+        else:
+            frame = data
+        for name, value in (("fs", fs), ("units", {} if units is None else units), ("t0", t0), ("source", source)):
+            object.__setattr__(self, name, value)
+        object.__setattr__(self, "_columns", columns)
+        object.__setattr__(self, "_frame", frame)
+
+    @property
+    def data(self) -> pd.DataFrame:
+        """The samples as a :class:`pandas.DataFrame`, one column per channel (SI units)."""
+        if self._frame is None:
+            import pandas as pd
+
+            object.__setattr__(self, "_frame", pd.DataFrame(self._columns))
+        return self._frame
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """The channels' names, in order.
+
+        Examples
+        --------
+        >>> from_array([[0.0, 1.0], [2.0, 3.0]], fs=10.0, names=["a_x", "a_z"]).names
+        ('a_x', 'a_z')
+        """
+        return tuple(self._columns) if self._frame is None else tuple(str(c) for c in self._frame.columns)
 
     @property
     def n_samples(self) -> int:
         """Number of samples."""
-        return len(self.data)
+        if self._frame is not None:
+            return len(self._frame)
+        return len(next(iter(self._columns.values()))) if self._columns else 0
 
     @property
     def duration(self) -> float:
@@ -124,7 +177,7 @@ class Signal:
         Returns
         -------
         ndarray
-            The samples, in the unit ``units[name]``.
+            The samples, in the unit ``units[name]`` (read-only).
 
         Raises
         ------
@@ -137,14 +190,16 @@ class Signal:
         >>> s.column("a_z").tolist()
         [1.0, 3.0]
         """
-        if name not in self.data.columns:
+        names = self.names
+        if name not in names:
             raise BiodynError(
                 "column",
                 name,
-                f"not in {self.source}; {did_you_mean(name, self.data.columns)}"
-                f"columns are {', '.join(self.data.columns)}",
+                f"not in {self.source}; {did_you_mean(name, names)}columns are {', '.join(names)}",
             )
-        return self.data[name].to_numpy(dtype=float)
+        if self._frame is not None:
+            return self._frame[name].to_numpy(dtype=float)
+        return self._columns[name]
 
 
 def split_label(label) -> tuple[str, str | None]:
@@ -274,9 +329,7 @@ def from_array(samples, fs: float, names=None, units=None, t0: float = 0.0) -> S
         si, factor = _si(unit, name, "<array>")
         columns[name] = x[:, i] * factor
         si_units[name] = si
-    import pandas as pd
-
-    return Signal(fs=rate, data=pd.DataFrame(columns), units=si_units, t0=float(t0))
+    return Signal(fs=rate, data=columns, units=si_units, t0=float(t0))
 
 
 def _time_column(labels: list[str], where: str) -> tuple[int | None, float]:
@@ -397,6 +450,4 @@ def from_columns(columns, where: str, fs: float | None = None, units: dict | Non
         si_units[name] = si
     if not data:
         raise InputFileError(where, "columns", labels, "no signal column beside the time column")
-    import pandas as pd
-
-    return Signal(fs=rate, data=pd.DataFrame(data), units=si_units, t0=t0, source=where)
+    return Signal(fs=rate, data=data, units=si_units, t0=t0, source=where)

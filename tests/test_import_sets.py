@@ -119,12 +119,47 @@ def test_a_missing_file_is_refused_on_numpy_alone(record):
         ("exposure", cli.format(["exposure", str(record / "nosuch.csv"), "--duration", "1h"])),
         ("simulate", cli.format(["simulate", str(record / "nosuch.csv")])),
         ("modes", cli.format(["modes", "--model", str(record / "nosuch.yaml")])),
-        ("a record read", f"import biodyn_ctrl as bd; bd.read_signal({str(record / 'seat.csv')!r})"),
+        ("fit", cli.format(["fit", str(record / "nosuch.csv"), "--parameter", "elastic_modulus=1e6:1e5:1e8"])),
+        ("the record's table", f"import biodyn_ctrl as bd; bd.read_signal({str(record / 'seat.csv')!r}).data"),
     ]
     seen = _run(steps)
-    assert {name: seen[name] for name in ("exposure", "simulate", "modes")} == {
+    assert {name: seen[name] for name in ("exposure", "simulate", "modes", "fit")} == {
         "exposure": [],
         "simulate": [],
         "modes": [],
+        "fit": [],
     }
-    assert "pandas" in seen["a record read"]  # the check can fail: reading a CSV record imports pandas
+    assert "pandas" in seen["the record's table"]  # the check can fail: a Signal's DataFrame imports pandas
+
+
+def test_a_csv_record_is_read_and_a_malformed_one_refused_on_numpy_alone(record):
+    """Issue 19: reading a CSV record (numpy.loadtxt) and refusing a malformed one import none of the heavy modules."""
+    refuse = (
+        "import biodyn_ctrl as bd\n"
+        "try:\n    bd.read_signal({!r})\nexcept bd.InputFileError as exc:\n    assert 'not a number' in str(exc)\n"
+        "else:\n    raise AssertionError('the malformed record was read')"
+    )
+    cli = "from biodyn_ctrl.cli import main; main({!r})"
+    steps = [
+        (
+            "read the seat record",
+            f"import biodyn_ctrl as bd; assert bd.read_signal({str(record / 'seat.csv')!r}).n_samples == 10000",
+        ),
+        ("refuse the malformed record", refuse.format(str(record / "bad.csv"))),
+        ("cli exposure: malformed file", cli.format(["exposure", str(record / "bad.csv"), "--duration", "1h"])),
+        ("cli simulate: malformed record", cli.format(["simulate", str(record / "bad.csv")])),
+        (
+            "a column of the record",
+            f"import biodyn_ctrl as bd; bd.read_signal({str(record / 'seat.csv')!r}).column('a_z')",
+        ),
+        (
+            "evaluate the record",
+            "import biodyn_ctrl as bd; s = bd.read_signal({!r}); bd.evaluate(s.column('a_z'), s.fs, 'Wk')".format(
+                str(record / "seat.csv")
+            ),
+        ),
+    ]
+    seen = _run(steps)
+    light = [name for name, _ in steps[:-1]]
+    assert {name: seen[name] for name in light} == {name: [] for name in light}
+    assert "scipy.signal" in seen["evaluate the record"]  # the check can fail: the weighting filters import it

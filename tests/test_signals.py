@@ -7,7 +7,7 @@ import pytest
 
 from biodyn_ctrl.errors import BiodynError, InputFileError
 from biodyn_ctrl.exposure.records.signal_files import read_csv
-from biodyn_ctrl.signals import STANDARD_GRAVITY, TIME_RTOL, from_array, parse_label
+from biodyn_ctrl.signals import STANDARD_GRAVITY, TIME_RTOL, Signal, from_array, parse_label
 
 DATA = Path(__file__).parents[0] / "data"
 
@@ -122,3 +122,24 @@ def test_duplicate_names_refused(tmp_path):
     path = write(tmp_path, "time (s),a_z (g),a_z (m/s^2)\n0,1,2\n1,1,2\n")
     with pytest.raises(InputFileError, match="second column named 'a_z'"):
         read_csv(path)
+
+
+def test_a_signal_makes_its_dataframe_on_first_use():
+    """Issue 19: a Signal keeps numpy columns; ``data`` is the same table, made when asked for."""
+    import pandas as pd
+
+    samples = np.array([[0.0, 1.0], [2.0, 3.0], [4.0, 5.0]])
+    s = from_array(samples, fs=10.0, names=["a_x", "a_z"], units=["m/s^2", "g"])
+    assert s.names == ("a_x", "a_z") and s.n_samples == 3 and s._frame is None
+    z = s.column("a_z")
+    assert z.tolist() == [STANDARD_GRAVITY, 3 * STANDARD_GRAVITY, 5 * STANDARD_GRAVITY] and not z.flags.writeable
+    frame = s.data
+    assert frame is s.data and list(frame.columns) == ["a_x", "a_z"]
+    np.testing.assert_array_equal(frame.to_numpy(), np.column_stack([samples[:, 0], samples[:, 1] * STANDARD_GRAVITY]))
+    given = np.arange(4.0)
+    t = Signal(fs=2.0, data={"a": given}, units={"a": "m/s^2"})
+    assert given.flags.writeable and t.column("a").tolist() == [0.0, 1.0, 2.0, 3.0]  # the caller's array untouched
+    u = Signal(fs=2.0, data=pd.DataFrame({"F": [1.0, 2.0]}), units={"F": "N"})  # a DataFrame, as before
+    assert u.names == ("F",) and u.n_samples == 2 and u.column("F").tolist() == [1.0, 2.0]
+    with pytest.raises(BiodynError, match="columns are a_x, a_z"):
+        s.column("a_y")

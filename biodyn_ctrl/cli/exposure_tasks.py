@@ -168,7 +168,7 @@ def task_axes(
     where = str(task.path)
     mapping = task.axes if task.axes is not None else default_map
     option = "FILE:T:AXIS=COLUMN" if task.axes is not None else "--axes"
-    names = list(signal.data.columns)
+    names = list(signal.names)
     if weighting is not None:
         axes = _one_channel(names, mapping, option, column, where)
     else:

@@ -156,7 +156,7 @@ def _input_exposure(signal, options, daily: float) -> dict | None:
 
     if options.excitation != "base":
         return None
-    names = list(signal.data.columns)
+    names = list(signal.names)
     column = options.column[0] if options.column else names[0] if len(names) == 1 else "a_base"
     if column not in names or signal.units.get(column) != "m/s^2":
         return None

@@ -126,7 +126,7 @@ def _records(records, day) -> list[tuple[dict, float, object]]:
                     f"records[{i}][2]", type(columns).__name__, "give the axes' columns as a mapping, e.g. {'z': 'ch3'}"
                 )
             try:
-                found, _ = axis_columns(list(signal.data.columns), None if columns is None else dict(columns))
+                found, _ = axis_columns(list(signal.names), None if columns is None else dict(columns))
             except BiodynError as exc:
                 raise BiodynError(f"records[{i}][2]", exc.value, exc.reason) from None
             missing = [axis for axis in e.axes if axis not in found]
@@ -135,7 +135,7 @@ def _records(records, day) -> list[tuple[dict, float, object]]:
                     f"records[{i}]",
                     missing[0],
                     f"{signal.source} has no column for axis {missing[0]} "
-                    f"(columns {', '.join(signal.data.columns)}); give the "
+                    f"(columns {', '.join(signal.names)}); give the "
                     f"axes' columns, e.g. {{'{missing[0]}': 'ch1'}}",
                 )
             samples, t0 = {axis: signal.column(found[axis]) for axis in e.axes}, signal.t0

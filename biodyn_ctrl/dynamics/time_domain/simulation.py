@@ -213,7 +213,7 @@ def _as_system(
 
 def _signal_columns(signal: Signal, inputs: list[str], columns) -> np.ndarray:
     """The samples (N, m) of the Signal's columns that feed ``inputs``, unit-checked."""
-    names = list(signal.data.columns)
+    names = list(signal.names)
     if columns is not None:
         columns = [columns] if isinstance(columns, str) else list(columns)
         if len(columns) != len(inputs):
@@ -389,7 +389,7 @@ def plan_simulation(
     """
     hold = _check_hold(hold)
     is_signal = isinstance(signal, Signal)
-    columns_given = list(signal.data.columns) if is_signal else None
+    columns_given = list(signal.names) if is_signal else None
     system = _as_system(model_or_system, excitation, inputs, outputs, columns_given)
     input_names = list(system.input_labels)
     if is_signal:
