@@ -16,36 +16,65 @@ from biodyn_ctrl.errors import InputFileError
 from biodyn_ctrl.exposure.records import csv_tables
 from biodyn_ctrl.exposure.records.csv_tables import header_labels
 from biodyn_ctrl.exposure.records.signal_files import read_csv, read_signal
-from biodyn_ctrl.signals import from_columns
+from biodyn_ctrl.signals import from_columns, split_label
 
 _NUMBER = re.compile(r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?(\.\d+)?\s*$")
 
 
 def pandas_reading(path, fs=None, unit=None):
-    """The reading before issue 19: pandas tokenises, pandas.to_numeric converts."""
+    """The reading before issue 19, written out: pandas tokenises, pandas.to_numeric converts, the same messages."""
     import pandas as pd
 
-    def frame(header):
-        return pd.read_csv(
-            path,
-            comment="#",
-            dtype=str,
-            skipinitialspace=True,
-            keep_default_na=False,
-            compression="infer",
-            header=header,
-        )
+    where = str(path)
 
-    table = frame(0)
+    def frame(header):
+        try:
+            return pd.read_csv(
+                path,
+                comment="#",
+                dtype=str,
+                skipinitialspace=True,
+                keep_default_na=False,
+                compression="infer",
+                header=header,
+            )
+        except pd.errors.EmptyDataError:
+            raise InputFileError(
+                where, "file", "empty", "no header and no samples; expected e.g. 'time (s),a_z (m/s^2)'"
+            ) from None
+        except (pd.errors.ParserError, UnicodeDecodeError, EOFError, OSError, ValueError) as exc:
+            raise InputFileError(where, "file", "unreadable", f"not a CSV table ({type(exc).__name__})") from None
+
+    table, offset = frame(0), 2
     labels = [str(label) for label in table.columns]
     if all(_NUMBER.match(label) for label in labels):
-        table = frame(None)
+        if unit is None:
+            raise InputFileError(
+                where,
+                "header",
+                ",".join(labels),
+                "the first line holds numbers, not column labels: a file without a header needs "
+                "the unit of its columns (unit=, --unit m/s^2) and its sample rate (fs=, --fs)",
+            )
+        table, offset = frame(None), 1
         table.columns = labels = [f"ch{i + 1}" for i in range(table.shape[1])]
-    columns = {
-        label: pd.to_numeric(table[label].astype(str).str.strip(), errors="raise").to_numpy(dtype=float)
-        for label in labels
-    }
-    return from_columns(columns, str(path), fs=fs, units=None if unit is None else dict.fromkeys(labels, unit))
+    columns = {}
+    for label in labels:
+        cells = table[label].astype(str).str.strip()
+        numbers = pd.to_numeric(cells, errors="coerce").to_numpy(dtype=float)
+        if not np.isfinite(numbers).all():
+            row = int(np.argmax(~np.isfinite(numbers)))
+            cell, line = cells.iloc[row], row + offset
+            if cell.lower() in ("", "nan", "na", "null", "none"):
+                time = split_label(label)[0].strip().lower() in ("t", "time")
+                what = "missing time stamp" if time else "missing value (NaN)"
+                gap = "; fill or cut the gap" if what.startswith("missing value") else ""
+                raise InputFileError(
+                    where, f"column {label!r}", cell or "empty", f"{what} in data row {row + 1} (line {line}){gap}"
+                )
+            raise InputFileError(where, f"column {label!r}", cell, f"not a number in data row {row + 1} (line {line})")
+        columns[label] = numbers
+    return from_columns(columns, where, fs=fs, units=None if unit is None else dict.fromkeys(labels, unit))
 
 
 def _record(n=2000, seed=0):
@@ -183,6 +212,7 @@ def _message(path, text):
             "0.1,0.0\n0.2,0,1\n",
             "file = 'unreadable': not a CSV table (line 2 has 3 fields, the first line 2; check the commas)",
         ),
+        ('t,a_z_g\n0,1\n0.002,"2\n3"\n0.004,1\n', "column 'a_z_g' = '2\\n3': not a number in data row 2 (line 3)"),
         ('t,a_z_g\n0,1\n0.002,"2\n', "file = 'unreadable': not a CSV table (a quote opened in line 3 is never closed)"),
         ('t,"a_z_g\n0,1\n', "file = 'unreadable': not a CSV table (a quote opened in line 1 is never closed)"),
         ("", "file = 'empty': no header and no samples; expected e.g. 'time (s),a_z (m/s^2)'"),
@@ -243,3 +273,81 @@ def test_broken_gzip_streams_are_unreadable(tmp_path):
         with pytest.raises(InputFileError, match=r"file = 'unreadable': not a CSV table \(\w+") as info:
             read_signal(path)
         assert str(info.value).startswith(str(path)), name
+
+
+def _outcome(read, path, options):
+    try:
+        s = read(path, **options)
+    except InputFileError as exc:
+        return str(exc)
+    return (s.names, s.units, s.fs, s.t0, [s.column(c).tobytes() for c in s.names])
+
+
+QUOTED = "".join(
+    ", ".join(f'"{c}"' for c in line.split(",")) + "\n" for line in (HEADER + _rows("%.5f", n=12)).splitlines()
+)
+SEEDS = (
+    ("# seat\n" + HEADER + _rows("%.5f", n=12), {}),
+    (QUOTED, {}),
+    (_rows("%.4e", n=12, sep=", "), {"unit": "g", "fs": 500.0}),
+    ("t,ax,ax,\n" + _rows("%.5f", n=12).replace("\n", " # c\n"), {"unit": "g"}),
+)
+PIECES = [
+    '"',
+    "#",
+    " ",
+    ",",
+    "\n",
+    "\t",
+    "0",
+    "5",
+    ".",
+    "e",
+    "-",
+    "+",
+    "nan",
+    "NA",
+    "inf",
+    "x",
+    '""',
+    "\n\n",
+    ",,",
+    "1e999",
+]
+
+
+def test_mutated_files_read_as_the_pandas_reading_reads_them(tmp_path):
+    """Differential fuzz: a mutant gives the pandas reading's Signal or message, or one of the written-down differences.
+
+    Those are: a row longer than the header (pandas shifted the labels onto the wrong columns,
+    or refused it in other words), an indented comment line, the unit of a file without a
+    header asked for before the rest is parsed, and the wording of 'unreadable'.
+    """
+    rng = np.random.default_rng(19)
+    outcomes = {"same signal": 0, "same message": 0}
+    differences = 0
+    for i in range(400):
+        text, options = SEEDS[i % len(SEEDS)]
+        for _ in range(int(rng.integers(1, 4))):
+            at = int(rng.integers(0, len(text) + 1))
+            kind = int(rng.integers(3))
+            if kind == 0:
+                text = text[:at] + str(rng.choice(PIECES)) + text[at:]
+            elif kind == 1:
+                text = text[:at] + text[at + int(rng.integers(1, 4)) :]
+            else:
+                text = text[:at]
+        path = tmp_path / f"mutant{i}.csv"
+        path.write_text(text, encoding="utf-8", newline="")
+        new, old = _outcome(read_csv, path, options), _outcome(pandas_reading, path, options)
+        if new == old:
+            outcomes["same signal" if isinstance(new, tuple) else "same message"] += 1
+            continue
+        differences += 1
+        assert isinstance(new, str), f"{text!r}: read, where the pandas reading said {old}"
+        unreadable = "file = 'unreadable'" in new and "file = 'unreadable'" in str(old)
+        long_row = re.search(r"has \d+ fields, (the header|the first line) \d+; check the commas", new)
+        indented = re.search(r"^[ \t]+#", text, flags=re.M)
+        no_header = "the first line holds numbers" in new and "file = 'unreadable'" in str(old)
+        assert unreadable or long_row or indented or no_header, f"{text!r}\n new: {new}\n old: {old}"
+    assert differences < 100 and min(outcomes.values()) > 50, (differences, outcomes)  # most mutants read alike

@@ -52,6 +52,7 @@ __all__ = ["Record", "csv_text", "first_record", "header_labels", "csv_columns",
 
 #: A number as ``pandas.to_numeric`` reads a stripped cell (ASCII digits only).
 _DECIMAL = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?", re.ASCII)
+_DECIMALS = re.compile(rf"(?:{_DECIMAL.pattern}\n)*{_DECIMAL.pattern}", re.ASCII)  # a column, one cell a line
 _MISSING = ("", "nan", "na", "null", "none")
 _TIME_NAMES = ("time", "t")
 _START, _FIELD, _QUOTED, _QUOTE_IN_QUOTED = range(4)
@@ -169,7 +170,8 @@ def _records(text: str, start: int = 0, line: int = 1):
             bare = current.lstrip(" \t")
             if bare and bare[0] != "#":
                 if '"' not in current:
-                    fields = [field.lstrip(" ") for field in current.split("#", 1)[0].split(",")]
+                    body = current.split("#", 1)[0] if "#" in current else current
+                    fields = [field.lstrip(" ") for field in body.split(",")] if " " in body else body.split(",")
                     yield Record(fields, line, position, stop + 1)
                 else:
                     fields = _split_quoted(current)
@@ -320,9 +322,22 @@ def _scanned_columns(text: str, start: int, line: int, labels: list[str], where:
     columns = {}
     for j, label in enumerate(labels):
         cells = [row[j].strip() if j < len(row) else "" for row in rows]
-        values = [_number(cell) for cell in cells]
-        if None in values:
-            row = values.index(None)
-            raise bad_cell(where, label, row, cells[row], offset)
-        columns[label] = np.array(values, dtype=float)
+        joined = "\n".join(cells)
+        match = _DECIMALS.match(joined)  # the cells before the line where it stops are decimal numbers
+        if match is None or joined.count("\n") != len(cells) - 1:  # none, or a quoted cell holds a line end
+            good = 0
+        elif match.end() == len(joined):
+            good = len(cells)
+        else:
+            good = joined.count("\n", 0, match.end())
+        values = np.array(cells[:good], dtype=float)
+        finite = np.isfinite(values)
+        if not finite.all():  # 1e999: too large for a float
+            row = int(np.argmin(finite))
+        elif good == len(cells):
+            columns[label] = values
+            continue
+        else:
+            row = next(i for i in range(good, len(cells)) if _number(cells[i]) is None)
+        raise bad_cell(where, label, row, cells[row], offset)
     return columns
