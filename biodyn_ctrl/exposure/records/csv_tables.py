@@ -31,8 +31,8 @@ find the cell to name (the error path) -- or, for the few layouts numpy reads ot
 Differences from the pandas reading, all of them files pandas read wrongly or refused
 with a misleading message: a row with more fields than the header is refused (pandas
 took the first column of such a table as its index and shifted every label onto the
-wrong column), a comment line may be indented, and a NUL byte makes the file unreadable
-(a binary file, not a table).
+wrong column), a comment line may be indented, a NUL byte makes the file unreadable
+(a binary file, not a table), and a line end inside a quoted cell reads as ``\n``.
 """
 
 from __future__ import annotations
