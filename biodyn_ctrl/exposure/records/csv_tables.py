@@ -32,7 +32,7 @@ Differences from the pandas reading, all of them files pandas read wrongly or re
 with a misleading message: a row with more fields than the header is refused (pandas
 took the first column of such a table as its index and shifted every label onto the
 wrong column), a comment line may be indented, a NUL byte makes the file unreadable
-(a binary file, not a table), and a line end inside a quoted cell reads as ``\n``.
+(a binary file, not a table), and a line end inside a quoted cell reads as ``\\n``.
 """
 
 from __future__ import annotations
