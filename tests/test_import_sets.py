@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-HEAVY = ("control", "matplotlib", "pandas", "scipy.signal")
+HEAVY = ("control", "matplotlib", "pandas", "scipy.signal", "scipy.linalg")
 DATA = Path(__file__).parent / "data"
 
 SCRIPT = textwrap.dedent(
@@ -113,7 +113,7 @@ def test_models_modes_exposure_and_file_errors_need_neither_control_nor_matplotl
 
 
 def test_a_missing_file_is_refused_on_numpy_alone(record):
-    """A command given a file that does not exist says so before pandas, scipy.signal or python-control load."""
+    """A command given a file that does not exist says so before pandas, SciPy (linalg, signal) or python-control load."""
     cli = "from biodyn_ctrl.cli import main; main({!r})"
     steps = [
         ("exposure", cli.format(["exposure", str(record / "nosuch.csv"), "--duration", "1h"])),

@@ -123,13 +123,13 @@ def named_or_file_model(text: str, subject_file: Path | None = None):
 
 def base_model(options):
     """The model of ``--thesis``, ``--model`` (built for ``--subject`` if given) or ``--subject`` (default: the preset), before ``--damping``."""
-    from biodyn_ctrl.body.standing import standing_model, thesis_model
-
     if options.model is not None:
         other = excluded_given(options, MODEL_FILE)  # --thesis: see MODEL_FILE.excludes
         if other:
             raise BiodynError("--model", options.model, f"give either --model or {other}, not both")
         return named_or_file_model(options.model, options.subject)
+    from biodyn_ctrl.body.standing import standing_model, thesis_model  # here: a model file needs none of it
+
     if options.thesis:
         return thesis_model()
     if options.subject is not None:
