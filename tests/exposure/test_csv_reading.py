@@ -3,7 +3,8 @@
 The reference is the old reading written out here: ``pandas.read_csv`` of strings (comments,
 skipped initial spaces, no NA guessing), ``pandas.to_numeric`` of each stripped column, the
 same :func:`~biodyn_ctrl.signals.from_columns`. For ordinary decimal text the two must give
-the same labels, units, rates and the same floats bit for bit.
+the same labels, units, rates and the same floats bit for bit -- each cell's correctly rounded
+value (pandas 2.2.2 kept about 16 digits of 17-digit text; that is checked to be all).
 """
 
 import gzip
@@ -61,7 +62,7 @@ def pandas_reading(path, fs=None, unit=None):
     columns = {}
     for label in labels:
         cells = table[label].astype(str).str.strip()
-        numbers = pd.to_numeric(cells, errors="coerce").to_numpy(dtype=float)
+        numbers = _correctly_rounded(cells, pd.to_numeric(cells, errors="coerce").to_numpy(dtype=float))
         if not np.isfinite(numbers).all():
             row = int(np.argmax(~np.isfinite(numbers)))
             cell, line = cells.iloc[row], row + offset
@@ -75,6 +76,24 @@ def pandas_reading(path, fs=None, unit=None):
             raise InputFileError(where, f"column {label!r}", cell, f"not a number in data row {row + 1} (line {line})")
         columns[label] = numbers
     return from_columns(columns, where, fs=fs, units=None if unit is None else dict.fromkeys(labels, unit))
+
+
+def _correctly_rounded(cells, numbers):
+    """pandas' numbers, each replaced by the correctly rounded value of its text (Python's ``float``).
+
+    pandas 2.2.2 (the oldest supported) converts 17-digit text to about 16 digits: ``"0.00010042591222749875"``
+    becomes 0.0001004259122274, 1e-12 off (measured); pandas 3 and numpy's reader round correctly. Within
+    1e-11 the old reading agrees (checked here).
+    """
+    exact = numbers.copy()
+    for i in np.flatnonzero(np.isfinite(numbers)):
+        try:
+            exact[i] = float(cells.iloc[i])
+        except ValueError:  # a text pandas reads and Python does not: keep pandas' value
+            continue
+    finite = np.isfinite(numbers)
+    assert np.all(np.abs(exact - numbers)[finite] <= 1e-11 * np.abs(exact)[finite]), "pandas far from the text"
+    return exact
 
 
 def _record(n=2000, seed=0):
