@@ -204,10 +204,13 @@ class OutputPlan:
         return w
 
     def floor(self, u: np.ndarray, nu: np.ndarray, rows: np.ndarray) -> np.ndarray:
-        """The rounding bound of forming each ``y_p`` of ``rows``, ``n ε (|C||z| + |D|)``: ``(rows, m, F)``."""
+        """The rounding bound of forming each ``y_p`` of ``rows``, ``n ε (|C||z| + |D|)``: ``(rows, m, F)``.
+
+        ``|C||z|`` is :meth:`errors` of ``|u|``; the direct parts ``|D|`` are added here.
+        """
         gamma = 4 * EPS * (self.Cu.shape[1] + 2)
-        out = np.zeros((rows.size, self.m, nu.size))
         a = np.abs(nu)
+        size = self.errors(np.abs(u), nu, rows)
         dense_slots = []
         for slot, row in enumerate(rows):  # output rows
             k = self.where.get(int(row))
@@ -217,19 +220,15 @@ class OutputPlan:
             d = np.abs(self.mono_d0[k])[:, None]
             if self.mono_d1 is not None:
                 d = d + np.abs(self.mono_d1[k])[:, None] * a[None, :]
-            size = abs(self.mono_coef[k]) * a ** self.mono_power[k]
-            out[slot] = gamma * (size[None, :] * np.abs(u[self.mono_index[k]]) + d)
+            size[slot] += d
         if dense_slots:
             dense_slots = np.array(dense_slots)
             pick = np.searchsorted(self.dense_rows, rows[dense_slots])
-            au = np.abs(u)
-            k, m, f = au.shape
-            both = (np.vstack([np.abs(self.Cu[pick]), np.abs(self.Cv[pick])]) @ au.reshape(k, m * f)).reshape(-1, m, f)
-            size = both[: pick.size] + both[pick.size :] * a + np.abs(self.dense_d0[pick])[:, :, None]
+            dense = size[dense_slots] + np.abs(self.dense_d0[pick])[:, :, None]
             if self.dense_d1 is not None:
-                size += np.abs(self.dense_d1[pick])[:, :, None] * a
-            out[dense_slots] = gamma * size
-        return out
+                dense += np.abs(self.dense_d1[pick])[:, :, None] * a
+            size[dense_slots] = dense
+        return gamma * size
 
 
 def _monomial(row, u, uf, index, coef, power, s, nu, nu2, both) -> None:
