@@ -26,6 +26,7 @@ __all__ = [
     "route_workers",
     "block_edges",
     "Workspace",
+    "work_array",
     "thread_workspaces",
 ]
 
@@ -124,6 +125,11 @@ class Workspace:
         if flat is None or flat.size < size or flat.dtype != dtype:
             flat = self._flat[name] = np.empty(max(size, 1), dtype)
         return flat[:size].reshape(shape)
+
+
+def work_array(ws: Workspace | None, name: str, shape: tuple, dtype=float) -> np.ndarray:
+    """An uninitialised array from ``ws`` (:meth:`Workspace.take`), or a new one without a workspace."""
+    return np.empty(shape, dtype) if ws is None else ws.take(name, shape, dtype)
 
 
 def thread_workspaces():

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from biodyn_ctrl.dynamics.frequency_domain.blocks import work_array
 from biodyn_ctrl.dynamics.frequency_domain.realisation import EPS, Realisation
 
 __all__ = ["ModalInverse", "ModalStart", "dd_matmul", "two_prod"]
@@ -68,11 +69,6 @@ def dd_matmul(a: np.ndarray, b: np.ndarray):
 
 def dd_sub(x, y):
     return dd_add(x[0], x[1], -y[0], -y[1])
-
-
-def _take(ws, name: str, shape: tuple, dtype=float) -> np.ndarray:
-    """A work array from ``ws`` (a :class:`~biodyn_ctrl.dynamics.frequency_domain.blocks.Workspace`), or a new one."""
-    return np.empty(shape, dtype) if ws is None else ws.take(name, shape, dtype)
 
 
 # the modal inverse
@@ -131,7 +127,7 @@ class ModalInverse:
         conjugate's for ν ≥ 0), in real arithmetic. ``ws``: a work-array pool (:class:`~biodyn_ctrl.dynamics.
         frequency_domain.blocks.Workspace`) to take the result from."""
         lr, li = self.lam_half.real[:, None], self.lam_half.imag[:, None]
-        d = _take(ws, "distances", (li.shape[0], nu.size), float)
+        d = work_array(ws, "distances", (li.shape[0], nu.size), float)
         np.subtract(nu[None, :], li, out=d)
         d *= d
         d += lr * lr
@@ -141,7 +137,7 @@ class ModalInverse:
     def rho(self, nu: np.ndarray, dist: np.ndarray | None = None, ws=None) -> np.ndarray:
         if dist is None:
             dist = self.distances(nu)
-        product = np.matmul(self.vf, dist, out=_take(ws, "rho", (self.vf.shape[0], dist.shape[1]), float))
+        product = np.matmul(self.vf, dist, out=work_array(ws, "rho", (self.vf.shape[0], dist.shape[1]), float))
         return self.g_norm + product.max(axis=0)
 
     def factors(self, nu: np.ndarray, out: np.ndarray | None = None, ws=None) -> np.ndarray:
@@ -156,8 +152,8 @@ class ModalInverse:
             out = np.empty((2 * rp + rr, nu.size), complex)
         lam = self.lam_p[:, None]
         s = (1j * nu)[None, :]
-        det = np.subtract(s, lam, out=_take(ws, "det", (rp, nu.size), complex))
-        other = np.subtract(s, lam.conj(), out=_take(ws, "det_other", (rp, nu.size), complex))
+        det = np.subtract(s, lam, out=work_array(ws, "det", (rp, nu.size), complex))
+        other = np.subtract(s, lam.conj(), out=work_array(ws, "det_other", (rp, nu.size), complex))
         det *= other  # (a + i b1)(a + i b2): each factor to one rounding
         np.divide(1.0, det, out=out[rp : 2 * rp])  # 1/det
         np.subtract(s, lam.real, out=other)
@@ -331,7 +327,7 @@ class ModalStart:
         The first ``n`` rows are :meth:`ModalInverse.factors` (written in place, no copy).
         """
         n, f = self.n, nu.size
-        phi = _take(ws, "phi", (self.n_terms, f), complex)
+        phi = work_array(ws, "phi", (self.n_terms, f), complex)
         fac = self.modal.factors(nu, out=phi[:n], ws=ws)
         if self.two:
             np.multiply(fac, (1j * nu)[None, :], out=phi[n : 2 * n])
@@ -355,16 +351,16 @@ class ModalStart:
         f = nu.size
         phi = self.factors(nu, ws)
         nU = real.U.size
-        u = _take(ws, "u", (nU * m, f), complex)
+        u = work_array(ws, "u", (nU * m, f), complex)
         np.matmul(self.start_res, phi.view(float), out=u.view(float))
         half = self.half
-        basis = _take(ws, "basis", (2 * half + 1, f), np.float32)
+        basis = work_array(ws, "basis", (2 * half + 1, f), np.float32)
         basis[:half] = fl  # rounded up below by the inflation (|f| in float32: relative ε32)
         np.multiply(basis[:half], basis[:half], out=basis[half : 2 * half])
         basis[-1] = 1.0
-        product = np.matmul(self.cert32, basis, out=_take(ws, "certificate", (nU * m, f), np.float32))
+        product = np.matmul(self.cert32, basis, out=work_array(ws, "certificate", (nU * m, f), np.float32))
         bound = np.multiply(
-            product, (self.cert_scale * self.cert_inflate)[:, None], out=_take(ws, "bound", (nU * m, f))
+            product, (self.cert_scale * self.cert_inflate)[:, None], out=work_array(ws, "bound", (nU * m, f))
         )
         # + ρ/(1−ρ) ‖M̃ R‖∞ ≤ ρ/(1−ρ) ‖M̃‖∞ ‖R‖∞ (normwise; ρ is tiny)
         r_norm = self.r_const[0] + self.r_single[0] @ fl

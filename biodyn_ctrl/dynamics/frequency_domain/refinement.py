@@ -19,8 +19,8 @@ Every accepted value satisfies ``|y_p − y_p*| ≤ τ|y_p| + φ_p`` to first or
 a velocity or an acceleration). No Python loop runs over frequencies: blocks of frequencies
 (:mod:`~biodyn_ctrl.dynamics.frequency_domain.blocks`) keep the work arrays in cache, each computing
 its own certificate, refinement and fallback; the blocks run side by side on as many threads as BLAS
-may use, each matrix product on one BLAS thread; the solve goes through chunks of :data:`SOLVE_CHUNK`. ``docs/theory.md`` (frequency routes) gives the derivation and the
-measurements.
+may use, each matrix product on one BLAS thread; the solve goes through chunks of :data:`SOLVE_CHUNK`.
+``docs/theory.md`` (frequency routes) gives the derivation and the measurements.
 """
 
 from __future__ import annotations
@@ -33,7 +33,13 @@ import numpy as np
 import scipy.linalg
 
 from biodyn_ctrl.dynamics.eigenbasis import modal_basis
-from biodyn_ctrl.dynamics.frequency_domain.blocks import block_edges, route_workers, single_thread, thread_workspaces
+from biodyn_ctrl.dynamics.frequency_domain.blocks import (
+    block_edges,
+    route_workers,
+    single_thread,
+    thread_workspaces,
+    work_array,
+)
 from biodyn_ctrl.dynamics.frequency_domain.modal_certificate import ModalInverse, ModalStart
 from biodyn_ctrl.dynamics.frequency_domain.realisation import (
     EPS,
@@ -164,6 +170,13 @@ def _solve(real: Realisation, nu: np.ndarray, out: np.ndarray, where: np.ndarray
         out[:, :, where[start : start + part.size]] = np.transpose(u, (1, 2, 0))
 
 
+def _solved(real: Realisation, nu: np.ndarray, s: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    """The outputs ``(p, m, F)`` at ``nu`` by the solve alone (into ``out`` if given)."""
+    u = np.empty((real.U.size, real.outputs.m, nu.size), complex)
+    _solve(real, nu, u, np.arange(nu.size))
+    return real.outputs.evaluate(u, s, out=out)
+
+
 # the refined route
 
 
@@ -251,9 +264,8 @@ def _pure_ok(plan: OutputPlan, bound: np.ndarray, absu: np.ndarray, tau: float, 
 
     def within(index):
         if index.size == absu.shape[0]:  # every state (``index`` is sorted and unique): no copies
-            limit = np.multiply(absu, tau, out=None if ws is None else ws.take("limit", absu.shape))
-            passed = np.empty(limit.shape, bool) if ws is None else ws.take("passed", limit.shape, bool)
-            return np.less_equal(bound, limit, out=passed).all(axis=(0, 1))
+            limit = np.multiply(absu, tau, out=work_array(ws, "limit", absu.shape))
+            return np.less_equal(bound, limit, out=work_array(ws, "passed", limit.shape, bool)).all(axis=(0, 1))
         b = bound[index] if bound.shape[0] > 1 else bound
         return (b <= tau * absu[index]).all(axis=(0, 1))
 
@@ -308,9 +320,13 @@ def _refine(
     zi, zj = real.zero
     u[zi, zj] = 0.0  # structural zeros are exact
 
-    def accept(u_, bound_, nu_, s_):
-        absu = np.abs(u_, out=None if ws is None else ws.take("abs_u", u_.shape))
+    def magnitude(u_, out=None):
+        absu = np.abs(u_, out=out)
         absu[zi, zj] = np.inf  # an exact zero passes
+        return absu
+
+    def accept(u_, bound_, nu_, s_):
+        absu = magnitude(u_, work_array(ws, "abs_u", u_.shape))
         ok_ = _pure_ok(plan, bound_, absu, tau - EPS, nu_, ws)
         if plan.tested.size and ok_.any():
             sub = np.flatnonzero(ok_)
@@ -331,9 +347,7 @@ def _refine(
     if not no_fallback and not plan.tested.size:
         # step 1 keeps the start's own rounding (its residual is that of the exact sum): where that alone
         # exceeds τ|u_i| -- deep cancellation far above the modes -- go to step 2, which removes it
-        absu0 = np.abs(u[:, :, todo])
-        absu0[zi, zj] = np.inf
-        tried = _pure_ok(plan, delta_s, absu0, tau - EPS, nu[todo])
+        tried = _pure_ok(plan, delta_s, magnitude(u[:, :, todo]), tau - EPS, nu[todo])
     ok1 = np.zeros(todo.size, bool)
     hopeless = np.zeros(todo.size, bool)
     if tried.any():
@@ -346,9 +360,7 @@ def _refine(
         route[sub[passed]] = ROUTE_STEP1
         # a second step cannot pass where even its best case, ρ/(1−ρ) ρ ‖dz‖∞, exceeds τ|u_i| (pure outputs)
         if not no_fallback and not plan.tested.size and not passed.all():
-            absu1 = np.abs(u1)
-            absu1[zi, zj] = np.inf
-            hopeless[tried] = ~passed & ~_pure_ok(plan, reach[None], absu1, tau, nu[sub])
+            hopeless[tried] = ~passed & ~_pure_ok(plan, reach[None], magnitude(u1), tau, nu[sub])
     if ok1.all() or max_steps == 1 or hopeless[~ok1].all():
         if no_fallback:
             route[todo[~ok1]] = ROUTE_STEP1
@@ -441,16 +453,12 @@ def _respond(A, B0, B1, C, D0, D1, omega, poles, rtol, force_solve, max_steps, n
         return plan.evaluate(np.empty((real.U.size, m, nf), complex), s_all), info
     if force_solve or nf < MIN_FREQUENCIES:
         info.reason = "solve asked for" if force_solve else f"fewer than {MIN_FREQUENCIES} frequencies"
-        u_all = np.empty((real.U.size, m, nf), complex)
-        _solve(real, nu, u_all, np.arange(nf))
-        return plan.evaluate(u_all, s_all), info
+        return _solved(real, nu, s_all), info
     basis = modal_basis(real.As)
     info.condition = basis.condition
     if not basis.condition <= MAX_CONDITION:  # defective (rigid body, critically damped pair) or NaN
         info.reason = f"eigenvalue condition {basis.condition:.3g} > {MAX_CONDITION:g}: no modal form"
-        u_all = np.empty((real.U.size, m, nf), complex)
-        _solve(real, nu, u_all, np.arange(nf))
-        return plan.evaluate(u_all, s_all), info
+        return _solved(real, nu, s_all), info
     modal = ModalInverse(real.As, basis, real.U, real.E)
     first = ModalStart(real, modal)
     first.prepare_correction()  # made once here, not raced for by the blocks
@@ -482,11 +490,9 @@ def _respond_block(
     rho_all[lo:hi] = rho
     route = route_all[lo:hi]
     todo = np.arange(nu.size) if no_fallback else np.flatnonzero(rho <= MAX_CONTRACTION)
-    if todo.size == nu.size:  # every frequency (the usual case): no copies
-        u, route_todo = _refine(real, modal, first, nu, rho, fl, rtol, max_steps, no_fallback, ws)
-    elif todo.size:
-        u, route_todo = _refine(real, modal, first, nu[todo], rho[todo], fl[:, todo], rtol, max_steps, no_fallback, ws)
     if todo.size:
+        pick = slice(None) if todo.size == nu.size else todo  # every frequency (the usual case): views, no copies
+        u, route_todo = _refine(real, modal, first, nu[pick], rho[pick], fl[:, pick], rtol, max_steps, no_fallback, ws)
         route[todo] = route_todo
         done = route_todo != ROUTE_SOLVE
         if done.all() and todo.size == nu.size:  # every frequency: the outputs go straight into y
@@ -495,13 +501,10 @@ def _respond_block(
             keep = todo[done]
             y[:, :, lo + keep] = plan.evaluate(np.ascontiguousarray(u[:, :, done]), s[keep])
     rest = np.flatnonzero(route == ROUTE_SOLVE)
-    if rest.size:
-        u_rest = np.empty((real.U.size, plan.m, rest.size), complex)
-        _solve(real, nu[rest], u_rest, np.arange(rest.size))
-        if rest.size == nu.size:
-            plan.evaluate(u_rest, s, out=y[:, :, lo:hi])
-        else:
-            y[:, :, lo + rest] = plan.evaluate(u_rest, s[rest])
+    if rest.size == nu.size:
+        _solved(real, nu, s, out=y[:, :, lo:hi])
+    elif rest.size:
+        y[:, :, lo + rest] = _solved(real, nu[rest], s[rest])
 
 
 def refined_statespace_response(
