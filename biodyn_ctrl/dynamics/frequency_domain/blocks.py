@@ -126,20 +126,59 @@ class Workspace:
             flat = self._flat[name] = np.empty(max(size, 1), dtype)
         return flat[:size].reshape(shape)
 
+    def nbytes(self) -> int:
+        """The memory this workspace holds, in bytes."""
+        return sum(flat.nbytes for flat in self._flat.values())
+
 
 def work_array(ws: Workspace | None, name: str, shape: tuple, dtype=float) -> np.ndarray:
     """An uninitialised array from ``ws`` (:meth:`Workspace.take`), or a new one without a workspace."""
     return np.empty(shape, dtype) if ws is None else ws.take(name, shape, dtype)
 
 
+#: Idle workspaces kept between calls at most (one per thread of a route), and the bytes each may keep:
+#: a block's work arrays are ~10 kB per frequency of the standing body (~20 MB at :data:`BLOCK`).
+KEEP_WORKSPACES = MAX_WORKERS
+KEEP_BYTES = 64 * 2**20
+
+_idle: list[Workspace] = []
+_idle_lock = threading.Lock()
+
+
+@contextlib.contextmanager
 def thread_workspaces():
-    """A function returning the calling thread's :class:`Workspace` (one per thread, for one route call)."""
+    """A function returning the calling thread's :class:`Workspace`, for the duration of one route call.
+
+    The workspaces come from a small pool kept between calls (at most :data:`KEEP_WORKSPACES`, each up to
+    :data:`KEEP_BYTES`), so that a call touches no fresh pages either: on the 2-core VM of the benchmarks
+    a page fault costs ~2 µs, and a call's first block took 3× the time of the others (the standing body's
+    apparent mass, 10⁴ frequencies: ~1000 page faults per call). Nothing a call returns is a view of a
+    workspace (tested), so reusing them is safe; each is used by one thread at a time.
+
+    Examples
+    --------
+    >>> with thread_workspaces() as workspace:
+    ...     a = workspace().take("u", (2, 3))
+    >>> with thread_workspaces() as workspace:   # the next call gets the same memory
+    ...     bool(np.shares_memory(a, workspace().take("u", (2, 3))))
+    True
+    """
     local = threading.local()
+    taken: list[Workspace] = []
 
     def workspace() -> Workspace:
         ws = getattr(local, "ws", None)
         if ws is None:
-            ws = local.ws = Workspace()
+            with _idle_lock:
+                ws = _idle.pop() if _idle else Workspace()
+                taken.append(ws)
+            local.ws = ws
         return ws
 
-    return workspace
+    try:
+        yield workspace
+    finally:
+        with _idle_lock:
+            for ws in taken:
+                if len(_idle) < KEEP_WORKSPACES and ws.nbytes() <= KEEP_BYTES:
+                    _idle.append(ws)

@@ -19,6 +19,8 @@ keeps them upper bounds.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from biodyn_ctrl.dynamics.frequency_domain.blocks import work_array
@@ -283,34 +285,34 @@ class ModalStart:
         # the rounding of the start's own sum: γ Σ |res| |φ|, |S|, |Q| ≤ |f| + |f̄|, |s f| ≤ 1 + |λ||f|
         gamma_s = (self.n_terms + 8) * EPS
         ares = np.abs(start.reshape(self.n_terms, nU, m))
+        r1 = np.zeros((nU, m, n))  # the start's own rounding, apart: an output made from the residues scales it
+        r0 = np.zeros((nU, m))
         for k_src in range(len(sources)):
             block = ares[k_src * n : (k_src + 1) * n]  # (n: S rows, Q rows, R rows)
             on_pair = block[:rp] + block[rp : 2 * rp]  # (rp, |U|, m)
             per_l = np.concatenate([on_pair, on_pair, block[2 * rp :]])  # coefficient of |f_l|
             per_l = np.moveaxis(per_l, 0, 2)  # (|U|, m, n)
             if k_src == 0:
-                c1 += gamma_s * per_l
+                r1 += gamma_s * per_l
             else:
-                c0 += gamma_s * per_l.sum(axis=2) * 2
-                c1 += gamma_s * per_l * alam[None, None, :]
+                r0 += gamma_s * per_l.sum(axis=2) * 2
+                r1 += gamma_s * per_l * alam[None, None, :]
 
         def fold(x):  # onto the members Im λ ≥ 0 (a conjugate's |f| ≤ its partner's for ν ≥ 0)
             return np.concatenate([x[..., :rp] + x[..., rp : 2 * rp], x[..., 2 * rp :]], axis=-1)
 
         half = rp + rr
         self.half = half
-        cert = np.concatenate([fold(c1), fold(c2), c0[:, :, None]], axis=2).reshape(nU * m, 2 * half + 1)
-        # the bound is a sum of non-negative terms: single precision with rows scaled by powers of two and the
-        # result inflated by (1 + 4 (terms + 2) ε32) is still an upper bound, at half the cost
-        row = cert.max(axis=1)
-        self.cert_scale = np.where(row > 0, 2.0 ** np.round(np.log2(np.where(row > 0, row, 1.0))), 1.0)
-        self.cert32 = (cert / self.cert_scale[:, None]).astype(np.float32)
-        self.cert_inflate = 1.0 + 4 * (cert.shape[1] + 2) * float(np.finfo(np.float32).eps)
+        width = 2 * half + 1
+        rounding = np.concatenate([fold(r1), np.zeros((nU, m, half)), r0[:, :, None]], axis=2).reshape(nU * m, width)
+        cert = np.concatenate([fold(c1), fold(c2), c0[:, :, None]], axis=2).reshape(nU * m, width) + rounding
+        self.cert_scale, self.cert32, self.cert_inflate = _single_precision(cert)
         # ‖R‖∞ normwise, for the ρ term: ‖g0‖ + |ν|‖g1‖ + Σ_t max_rows,j |c_t| |f_t| (+ |ν| …)
         self.r_single = [fold(np.abs(c).max(axis=(0, 2))) for c in cs]  # (half,)
         self.alam_half = fold(np.concatenate([alam[:rp], np.zeros(rp), alam[2 * rp :]]))
         self.r_const = [np.abs(g).max() for g in gs]
         self.vy_norm = float(np.abs(V).sum(axis=1).max() * np.abs(Y).sum(axis=1).max())
+        self.outputs = _OutputStart.of(real, start, cert, rounding, gamma_s)
 
     @staticmethod
     def _pole_residues(vp, vr, hp, hr):
@@ -353,25 +355,52 @@ class ModalStart:
         nU = real.U.size
         u = work_array(ws, "u", (nU * m, f), complex)
         np.matmul(self.start_res, phi.view(float), out=u.view(float))
-        half = self.half
-        basis = work_array(ws, "basis", (2 * half + 1, f), np.float32)
-        basis[:half] = fl  # rounded up below by the inflation (|f| in float32: relative ε32)
-        np.multiply(basis[:half], basis[:half], out=basis[half : 2 * half])
-        basis[-1] = 1.0
+        basis = self._basis(fl, ws)
         product = np.matmul(self.cert32, basis, out=work_array(ws, "certificate", (nU * m, f), np.float32))
         bound = np.multiply(
             product, (self.cert_scale * self.cert_inflate)[:, None], out=work_array(ws, "bound", (nU * m, f))
         )
-        # + ρ/(1−ρ) ‖M̃ R‖∞ ≤ ρ/(1−ρ) ‖M̃‖∞ ‖R‖∞ (normwise; ρ is tiny)
-        r_norm = self.r_const[0] + self.r_single[0] @ fl
+        bound += self._normwise(nu, rho, fl)[None, :]
+        return u.reshape(nU, m, f), bound.reshape(nU, m, f), phi
+
+    def output_start(self, nu: np.ndarray, rho: np.ndarray, fl: np.ndarray, ws=None):
+        """``(y, bound)``: the outputs ``(p, m, F)`` made from their own residues, and a bound on their error.
+
+        Only for :attr:`outputs` (every output a dense row ``C_u u + D0``, fewer than the states): ``y = (C_u
+        res) φ + D0``, one small GEMM; its bound ``|C_u| (bound of u) + rounding`` is one GEMM of fixed
+        coefficients (:class:`_OutputStart`). It leaves out the rounding of adding ``D0`` (``ε|y|``).
+        """
+        out = self.outputs
+        f = nu.size
+        phi = self.factors(nu, ws)
+        y = np.empty((out.rows, f), complex)
+        np.matmul(out.res, phi.view(float), out=y.view(float))
+        y += out.d0[:, None]
+        err = np.matmul(out.cert32, self._basis(fl, ws), out=work_array(ws, "output_bound", (out.rows, f), np.float32))
+        bound = err * (out.cert_scale * out.cert_inflate)[:, None]
+        bound += out.weight[:, None] * self._normwise(nu, rho, fl)[None, :]
+        shape = (out.rows // self.m, self.m, f)
+        return y.reshape(shape), bound.reshape(shape)
+
+    def _basis(self, fl: np.ndarray, ws=None) -> np.ndarray:
+        """The certificate's basis ``[|f_l|, |f_l|², 1]`` in single precision, ``(2 half + 1, F)``."""
+        half = self.half
+        basis = work_array(ws, "basis", (2 * half + 1, fl.shape[1]), np.float32)
+        basis[:half] = fl  # rounded up by the inflation (|f| in float32: relative ε32)
+        np.multiply(basis[:half], basis[:half], out=basis[half : 2 * half])
+        basis[-1] = 1.0
+        return basis
+
+    def _normwise(self, nu: np.ndarray, rho: np.ndarray, fl: np.ndarray) -> np.ndarray:
+        """``ρ/(1−ρ) ‖M̃‖∞ ‖R‖∞`` per frequency: what each state's bound adds to its componentwise part."""
+        r_norm = self.r_const[0] + self.r_single[0] @ fl  # ‖R‖∞ ≤ ‖g0‖ + Σ_t max |c_t| |f_t| (+ the s terms)
         if self.two:
             r_norm = (
                 r_norm + np.abs(nu) * self.r_const[1] + self.r_single[1] @ (1 + self.alam_half[:, None] * fl)
             )  # |s f| ≤ 1 + |λ||f|
         with np.errstate(divide="ignore"):
             k = np.where(rho < 1, rho / (1 - rho), np.inf)
-        bound += (k * self.full_inverse_norm(fl) * r_norm)[None, :]
-        return u.reshape(nU, m, f), bound.reshape(nU, m, f), phi
+        return k * self.full_inverse_norm(fl) * r_norm
 
     def start_rounding(self, phi: np.ndarray) -> np.ndarray:
         """``γ |res| |φ|``: the rounding of the start's sum, componentwise, ``(|U|, m, F)``."""
@@ -440,3 +469,64 @@ class ModalStart:
         with np.errstate(divide="ignore"):
             k = np.where(rho < 1, rho / (1.0 - rho), np.inf)[None, :]
         return u, k * (dz_norm + noise_m) + noise_m, k * rho[None, :] * dz_norm
+
+
+def _single_precision(cert: np.ndarray):
+    """``(row scales, cert32, inflation)`` of a non-negative coefficient matrix for a single-precision GEMM.
+
+    The bound is a sum of non-negative terms: single precision with rows scaled by powers of two and the
+    result inflated by ``(1 + 4 (terms + 2) ε32)`` is still an upper bound, at half the cost.
+    """
+    row = cert.max(axis=1)
+    scale = np.where(row > 0, 2.0 ** np.round(np.log2(np.where(row > 0, row, 1.0))), 1.0)
+    inflate = 1.0 + 4 * (cert.shape[1] + 2) * float(np.finfo(np.float32).eps)
+    return scale, (cert / scale[:, None]).astype(np.float32), inflate
+
+
+@dataclass
+class _OutputStart:
+    """Outputs made from their own residues: ``y = (C_u res) φ + D0`` and its certificate (fixed coefficients).
+
+    For every output a dense row on the positions (``C_v = 0``, no ``s`` term in ``D``) and fewer outputs
+    than states, e.g. the apparent mass ``F_base = Σ m_i a_i + m_0``. The bound on ``|y − y*|``:
+
+    * ``|C_u| |e_u|`` with ``|e_u|`` the state certificate (its rows are linear in the basis, so
+      ``|C_u| cert`` is the output's), plus ``Σ_i |C_pi|`` times the normwise ``ρ`` term;
+    * the rounding of the output residues ``C_u res`` (``γ_{|U|+2} |C_u||res|``) and of their sum, on the
+      same terms as the state's own rounding: ``(1 + (|U| + 2)/(terms + 8))`` times its ``|C_u|`` image.
+    """
+
+    rows: int
+    res: np.ndarray  # (p m, terms)
+    d0: np.ndarray  # (p m,)
+    weight: np.ndarray  # Σ_i |C_pi| per (p, j)
+    cert_scale: np.ndarray
+    cert32: np.ndarray
+    cert_inflate: float
+
+    @classmethod
+    def of(cls, real: Realisation, start: np.ndarray, cert: np.ndarray, rounding: np.ndarray, gamma_s: float):
+        """The output start of ``real``, or ``None`` where the outputs do not qualify (or are no fewer than states)."""
+        plan = real.outputs
+        nU, m = real.U.size, plan.m
+        qualifies = (
+            plan.mono_rows.size == 0
+            and np.array_equal(plan.dense_rows, np.arange(plan.p))
+            and plan.p < nU
+            and not np.any(plan.Cv)
+            and (plan.dense_d1 is None or not np.any(plan.dense_d1))
+        )
+        if not qualifies:
+            return None
+        cu = plan.Cu
+        terms = start.shape[0]
+        res = np.einsum("pi,tij->pjt", cu, start).reshape(plan.p * m, terms)
+        abs_cu = np.abs(cu)
+        width = cert.shape[1]
+        extra = 1.0 + (nU + 2) * EPS / gamma_s
+        out_cert = np.einsum("pi,ijc->pjc", abs_cu, cert.reshape(nU, m, width))
+        out_cert += (extra - 1.0) * np.einsum("pi,ijc->pjc", abs_cu, rounding.reshape(nU, m, width))
+        out_cert = out_cert.reshape(plan.p * m, width) * (1.0 + (nU + 4) * EPS)  # the sums' own rounding
+        scale, cert32, inflate = _single_precision(out_cert)
+        weight = np.repeat(abs_cu.sum(axis=1), m) * (1.0 + nU * EPS)
+        return cls(plan.p * m, res, plan.dense_d0.reshape(-1).astype(float), weight, scale, cert32, inflate)

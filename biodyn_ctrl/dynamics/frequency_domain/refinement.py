@@ -465,15 +465,16 @@ def _respond(A, B0, B1, C, D0, D1, omega, poles, rtol, force_solve, max_steps, n
     y = np.empty((plan.p, m, nf), complex)
     info.rho = np.empty(nf)
     edges = block_edges(nf, workers)
-    args = (real, modal, first, nu, s_all, y, route, info.rho, rtol, max_steps, no_fallback, thread_workspaces())
-    if workers > 1 and len(edges) > 2:
-        with concurrent.futures.ThreadPoolExecutor(workers) as pool:  # numpy and BLAS release the GIL
-            jobs = [pool.submit(_respond_block, lo, hi, *args) for lo, hi in itertools.pairwise(edges)]
-            for job in jobs:
-                job.result()
-    else:
-        for lo, hi in itertools.pairwise(edges):  # blocks of frequencies, so the work arrays stay in cache
-            _respond_block(lo, hi, *args)
+    with thread_workspaces() as workspace:
+        args = (real, modal, first, nu, s_all, y, route, info.rho, rtol, max_steps, no_fallback, workspace)
+        if workers > 1 and len(edges) > 2:
+            with concurrent.futures.ThreadPoolExecutor(workers) as pool:  # numpy and BLAS release the GIL
+                jobs = [pool.submit(_respond_block, lo, hi, *args) for lo, hi in itertools.pairwise(edges)]
+                for job in jobs:
+                    job.result()
+        else:
+            for lo, hi in itertools.pairwise(edges):  # blocks of frequencies, so the work arrays stay in cache
+                _respond_block(lo, hi, *args)
     info.reason = f"{int(np.sum(route == ROUTE_SOLVE))} of {nf} frequencies solved"
     return y, info
 
@@ -490,6 +491,16 @@ def _respond_block(
     rho_all[lo:hi] = rho
     route = route_all[lo:hi]
     todo = np.arange(nu.size) if no_fallback else np.flatnonzero(rho <= MAX_CONTRACTION)
+    if todo.size and first.outputs is not None and not no_fallback:  # few dense outputs: made from their residues
+        pick = slice(None) if todo.size == nu.size else todo
+        yo, bound = first.output_start(nu[pick], rho[pick], fl[:, pick], ws)
+        ok = (bound <= (rtol / 4.0 - 2 * EPS) * np.abs(yo)).all(axis=(0, 1))  # 2ε: the rounding of adding D0
+        if ok.all() and todo.size == nu.size:
+            y[:, :, lo:hi] = yo
+        else:
+            y[:, :, lo + todo[ok]] = yo[:, :, ok]
+        route[todo[ok]] = ROUTE_START
+        todo = todo[~ok]  # the rest: the state route below
     if todo.size:
         pick = slice(None) if todo.size == nu.size else todo  # every frequency (the usual case): views, no copies
         u, route_todo = _refine(real, modal, first, nu[pick], rho[pick], fl[:, pick], rtol, max_steps, no_fallback, ws)

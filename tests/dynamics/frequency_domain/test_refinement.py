@@ -258,6 +258,17 @@ def test_real_poles_and_few_frequencies():
     assert pointwise(few[:, :3, :3], x[: MIN_FREQUENCIES - 1]) <= 1e-12
 
 
+def _refined_reference(real, modal, nu, m):
+    """``(lu, reference)``: the LU solution, and it refined twice with the direct residual."""
+    lu = np.empty((real.U.size, m, nu.size), complex)
+    _solve(real, nu, lu, np.arange(nu.size))
+    work = _Refiner(real, modal, nu, m)
+    reference = lu.copy()
+    for _ in range(2):
+        reference += work.correct(work.residual(reference, work.rhs()))
+    return lu, reference
+
+
 @pytest.mark.parametrize("excitation", ["force", "base", "named"])
 def test_the_start_certificate_bounds_the_actual_error(excitation):
     """Step 0 accepts the modal start on its a-posteriori bound: the bound must exceed the actual error."""
@@ -273,16 +284,76 @@ def test_the_start_certificate_bounds_the_actual_error(excitation):
     nu = 2 * np.pi * np.geomspace(0.1, 1000.0, 1000) / real.omega0
     fl = modal.distances(nu)
     u0, bound, _ = ModalStart(real, modal).start(nu, modal.rho(nu, fl), fl)
-    lu = np.empty_like(u0)
-    _solve(real, nu, lu, np.arange(nu.size))
-    work = _Refiner(real, modal, nu, u0.shape[1])
-    reference = lu.copy()
-    for _ in range(2):  # the LU solution refined twice with the direct residual
-        reference += work.correct(work.residual(reference, work.rhs()))
+    lu, reference = _refined_reference(real, modal, nu, u0.shape[1])
     error = np.abs(u0 - reference)
     measurable = error > 100 * np.abs(lu - reference)  # where the reference is much better than the start
     assert measurable.mean() > 0.1
     assert np.all(error[measurable] <= bound[measurable])
+
+
+def _apparent_mass_rows(model, offset=None):
+    """``F_base = Σ m_i x_i + m_0`` per unit ``x_base`` (absolute coordinates), as ``(C, D)``."""
+    C = np.hstack([model.masses[None, :], np.zeros((1, model.n))])
+    m0 = getattr(model, "base_mass", 0.0) if offset is None else offset
+    return C, np.array([[m0]])
+
+
+@pytest.mark.parametrize("name", ["standing", "seated"])
+def test_the_output_start_certificate_bounds_the_actual_error(name):
+    """Few dense outputs (the apparent mass) are made from their own residues: the bound exceeds the error."""
+    model = BODIES[name]()
+    A, B, B1 = base_drive(model)
+    C, D = _apparent_mass_rows(model)
+    real = realise(A, B, B1, C, D, None, np.linalg.eigvals(A))
+    modal = ModalInverse(real.As, modal_basis(real.As), real.U, real.E)
+    first = ModalStart(real, modal)
+    assert first.outputs is not None  # one output, 15 states: the output start applies
+    nu = 2 * np.pi * np.geomspace(0.1, 1000.0, 1000) / real.omega0
+    fl = modal.distances(nu)
+    rho = modal.rho(nu, fl)
+    y, bound = first.output_start(nu, rho, fl)
+    u0, _, _ = first.start(nu, rho, fl)
+    assert pointwise(y, real.outputs.evaluate(u0, 1j * nu)) <= 1e-12  # the state route's start, made another way
+    lu, reference = _refined_reference(real, modal, nu, u0.shape[1])
+    exact = real.outputs.evaluate(reference, 1j * nu)
+    error = np.abs(y - exact)
+    measurable = error > 100 * np.abs(real.outputs.evaluate(lu, 1j * nu) - exact)
+    assert measurable.mean() > 0.1
+    assert np.all(error[measurable] <= bound[measurable])
+    assert np.all(bound <= 1e-8 * np.abs(y))  # and it is tight enough to accept the start everywhere here
+
+
+def test_an_output_that_cancels_leaves_the_output_start_for_the_state_route(monkeypatch):
+    """``F_base − M_total`` vanishes at 0 Hz: there the output start fails its test and the state route decides."""
+    model = bd.standing_model()
+    A, B, B1 = base_drive(model)
+    C, D = _apparent_mass_rows(model, offset=-float(model.masses.sum()))
+    omega = 2 * np.pi * np.geomspace(0.01, 100.0, 2000)
+    y, info = refinement.refined_response(A, B, B1, C, D, None, omega, rtol=RTOL)
+    low = omega < 2 * np.pi * 0.1
+    assert np.any(info.route[low] != refinement.ROUTE_START)  # the output start was refused there
+    assert np.all(info.route[~low] == refinement.ROUTE_START)
+    # the state route alone (the output start disabled) gives the same values
+    monkeypatch.setattr(refinement, "ModalStart", type("StateOnly", (ModalStart,), {"__init__": _state_only_init}))
+    y_state, _ = refinement.refined_response(A, B, B1, C, D, None, omega, rtol=RTOL)
+    assert pointwise(y, y_state) <= RTOL
+
+
+def _state_only_init(self, real, modal):
+    ModalStart.__init__(self, real, modal)
+    self.outputs = None
+
+
+def test_results_are_not_views_of_the_reused_work_arrays():
+    """The work arrays are kept between calls: a second call must leave the first call's values alone."""
+    f = np.geomspace(0.5, 80.0, 3000)
+    first = bd.apparent_mass(bd.standing_model(), f).response.copy()
+    kept = bd.apparent_mass(bd.standing_model(), f)
+    trans = transmissibility(bd.standing_model(), f, to=["head"])
+    bd.apparent_mass(bd.seated_model(), f)
+    transmissibility(bd.seated_model(), f, to=["head"])
+    assert np.array_equal(kept.response, first)
+    assert np.array_equal(trans.response, transmissibility(bd.standing_model(), f, to=["head"]).response)
 
 
 def test_blocks_on_threads_give_the_values_of_one_thread(monkeypatch):
