@@ -248,8 +248,9 @@ class ModalStart:
         resid[:terms] = np.concatenate(resid_res)
         for k, g in enumerate(consts):
             resid[terms + k] = g
-        self.start_res = start.reshape(self.n_terms, real.U.size * m).T.copy()  # (|U| m, terms)
-        self.abs_start_res = np.abs(self.start_res)
+        folded, folded_abs = self._fold_s(start, modal) if self.two else (start, np.abs(start))
+        self.start_res = folded.reshape(n + 1, real.U.size * m).T.copy()  # (|U| m, n + 1)
+        self.abs_start_res = folded_abs.reshape(n + 1, real.U.size * m).T.copy()  # bounds its rounding
         self._resid = resid  # the correction's residues are made when a correction is first needed
         self.hres32 = None
         # ---- the certificate's coefficients on [|f_l|, |f_l|², 1], per (state i in U, input j)
@@ -308,11 +309,15 @@ class ModalStart:
         cert = np.concatenate([fold(c1), fold(c2), c0[:, :, None]], axis=2).reshape(nU * m, width) + rounding
         self.cert_scale, self.cert32, self.cert_inflate = _single_precision(cert)
         # ‖R‖∞ normwise, for the ρ term: ‖g0‖ + |ν|‖g1‖ + Σ_t max_rows,j |c_t| |f_t| (+ |ν| …)
-        self.r_single = [fold(np.abs(c).max(axis=(0, 2))) for c in cs]  # (half,)
-        self.alam_half = fold(np.concatenate([alam[:rp], np.zeros(rp), alam[2 * rp :]]))
-        self.r_const = [np.abs(g).max() for g in gs]
+        # with |s f| ≤ 1 + |λ||f| for the s terms: ‖R‖∞ ≤ r_const + |ν| r_const_s + r_weight · |f|
+        r_single = [fold(np.abs(c).max(axis=(0, 2))) for c in cs]  # (half,) per source
+        alam_half = fold(np.concatenate([alam[:rp], np.zeros(rp), alam[2 * rp :]]))
+        r_const = [np.abs(g).max() for g in gs]
+        self.r_const = r_const[0] + (r_single[1].sum() if self.two else 0.0)
+        self.r_const_s = r_const[1] if self.two else 0.0
+        self.r_weight = r_single[0] + (r_single[1] * alam_half if self.two else 0.0)
         self.vy_norm = float(np.abs(V).sum(axis=1).max() * np.abs(Y).sum(axis=1).max())
-        self.outputs = _OutputStart.of(real, start, cert, rounding, gamma_s)
+        self.outputs = _OutputStart.of(real, folded, cert, rounding, gamma_s)
 
     @staticmethod
     def _pole_residues(vp, vr, hp, hr):
@@ -323,21 +328,50 @@ class ModalStart:
             out.append(np.moveaxis(vr[:, :, None] * hr[None, :, :], 1, 0))
         return np.concatenate(out)  # (n, rows, m)
 
+    @staticmethod
+    def _fold_s(start: np.ndarray, modal: ModalInverse):
+        """The start's residues with the ``s B1`` terms folded in: ``(n + 1, |U|, m)`` on ``[S; Q; R; 1]``, and bounds.
+
+        ``s f = 1 + λ f`` gives, for a pair (``λ = σ + iω``), ``s S = 2 + σS + ωQ`` and ``s Q = σQ − ωS``;
+        for a real pole ``s R = 1 + λR``. So ``s (αS + βQ) = 2α + (ασ − βω) S + (αω + βσ) Q``: half the
+        terms, and no ``s φ`` to make. The second array, ``|res0| + |α||σ| + |β||ω|`` (and so on), bounds the
+        rounding of the folded residues and their sum (:meth:`start_rounding`).
+        """
+        n, rp = modal.rp * 2 + modal.rr, modal.rp
+        sigma, omega = modal.lam_p.real[:, None, None], modal.lam_p.imag[:, None, None]
+        lam_r = modal.lam_r[:, None, None]
+        alpha, beta, gamma = start[n : n + rp], start[n + rp : n + 2 * rp], start[n + 2 * rp : 2 * n]
+        folded = start[: n + 1].copy()
+        folded[:rp] += alpha * sigma - beta * omega
+        folded[rp : 2 * rp] += alpha * omega + beta * sigma
+        folded[2 * rp : n] += gamma * lam_r
+        folded[n] = 2 * alpha.sum(axis=0) + gamma.sum(axis=0)
+        a_alpha, a_beta, a_gamma = np.abs(alpha), np.abs(beta), np.abs(gamma)
+        bound = np.abs(start[: n + 1])
+        bound[:rp] += a_alpha * np.abs(sigma) + a_beta * omega
+        bound[rp : 2 * rp] += a_alpha * omega + a_beta * np.abs(sigma)
+        bound[2 * rp : n] += a_gamma * np.abs(lam_r)
+        bound[n] = 2 * a_alpha.sum(axis=0) + a_gamma.sum(axis=0)
+        return folded, bound
+
     def factors(self, nu: np.ndarray, ws=None) -> np.ndarray:
-        """Frequency factors ``(terms, F)``: ``[S; Q; R]`` (and ``s[S; Q; R]``), then ``1`` (and ``s``), ``s = jν``.
+        """The start's frequency factors ``(n + 1, F)``: ``[S; Q; R]``, then ``1`` (the ``s`` terms are folded).
 
         The first ``n`` rows are :meth:`ModalInverse.factors` (written in place, no copy).
         """
         n, f = self.n, nu.size
-        phi = work_array(ws, "phi", (self.n_terms, f), complex)
-        fac = self.modal.factors(nu, out=phi[:n], ws=ws)
-        if self.two:
-            np.multiply(fac, (1j * nu)[None, :], out=phi[n : 2 * n])
-            phi[-2] = 1.0
-            phi[-1] = 1j * nu
-        else:
-            phi[-1] = 1.0
+        phi = work_array(ws, "phi", (n + 1, f), complex)
+        self.modal.factors(nu, out=phi[:n], ws=ws)
+        phi[n] = 1.0
         return phi
+
+    def _residual_factors(self, phi: np.ndarray, nu: np.ndarray) -> np.ndarray:
+        """The residual's factors ``(terms, F)`` from the start's: ``[S; Q; R]`` (and ``s[S; Q; R]``), ``1`` (and ``s``)."""
+        if not self.two:
+            return phi
+        n = self.n
+        s = (1j * nu)[None, :]
+        return np.concatenate([phi[:n], phi[:n] * s, np.ones_like(s), s])
 
     def full_inverse_norm(self, fl: np.ndarray) -> np.ndarray:
         """Bound on ``‖M̃‖∞`` over every row and column: ``‖|V|‖∞ ‖|Y|‖∞ max_l |f_l|`` (it multiplies ρ)."""
@@ -393,11 +427,9 @@ class ModalStart:
 
     def _normwise(self, nu: np.ndarray, rho: np.ndarray, fl: np.ndarray) -> np.ndarray:
         """``ρ/(1−ρ) ‖M̃‖∞ ‖R‖∞`` per frequency: what each state's bound adds to its componentwise part."""
-        r_norm = self.r_const[0] + self.r_single[0] @ fl  # ‖R‖∞ ≤ ‖g0‖ + Σ_t max |c_t| |f_t| (+ the s terms)
+        r_norm = self.r_const + self.r_weight @ fl  # ‖R‖∞ ≤ ‖g0‖ + Σ_t max |c_t| |f_t| (+ the s terms)
         if self.two:
-            r_norm = (
-                r_norm + np.abs(nu) * self.r_const[1] + self.r_single[1] @ (1 + self.alam_half[:, None] * fl)
-            )  # |s f| ≤ 1 + |λ||f|
+            r_norm += np.abs(nu) * self.r_const_s
         with np.errstate(divide="ignore"):
             k = np.where(rho < 1, rho / (1 - rho), np.inf)
         return k * self.full_inverse_norm(fl) * r_norm
@@ -420,7 +452,7 @@ class ModalStart:
         self.hmax = (np.abs(hres) * scale[None, None, :]).max(axis=2).T.copy()  # (n, terms)
         self.hres32 = (hres * scale[None, None, :]).reshape(self.n_terms, n * m).T.astype(np.float32).copy()
 
-    def correct(self, u: np.ndarray, phi: np.ndarray, rho: np.ndarray):
+    def correct(self, u: np.ndarray, phi: np.ndarray, rho: np.ndarray, nu: np.ndarray):
         """One correction in single precision: ``(u1, β̂, β̂2)``, ``β̂ = ρ/(1−ρ)(‖dz‖∞ + N_M) + N_M`` (normwise).
 
         ``β̂2 = ρ/(1−ρ) ρ ‖dz‖∞`` is what a further step could at best reach (a lower estimate of its bound).
@@ -430,6 +462,7 @@ class ModalStart:
         """
         real, modal, m, n = self.real, self.modal, self.m, self.n
         self.prepare_correction()
+        phi = self._residual_factors(phi, nu)
         f = phi.shape[1]
         phi32 = np.ascontiguousarray(phi, dtype=np.complex64)
         h = np.empty((n * m, f), np.complex64)
@@ -523,7 +556,7 @@ class _OutputStart:
         res = np.einsum("pi,tij->pjt", cu, start).reshape(plan.p * m, terms)
         abs_cu = np.abs(cu)
         width = cert.shape[1]
-        extra = 1.0 + (nU + 2) * EPS / gamma_s
+        extra = 1.0 + 2 * (nU + 2) * EPS / gamma_s  # the rounding part bounds (terms/2 + 5) ε Σ |res||φ| (folded)
         out_cert = np.einsum("pi,ijc->pjc", abs_cu, cert.reshape(nU, m, width))
         out_cert += (extra - 1.0) * np.einsum("pi,ijc->pjc", abs_cu, rounding.reshape(nU, m, width))
         out_cert = out_cert.reshape(plan.p * m, width) * (1.0 + (nU + 4) * EPS)  # the sums' own rounding

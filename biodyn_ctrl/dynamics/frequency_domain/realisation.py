@@ -153,7 +153,7 @@ class OutputPlan:
                 y[slot] += self.mono_d0[k][:, None]
             if d1:
                 y[slot] += self.mono_d1[k][:, None] * s[None, :]
-        dense_slots = np.flatnonzero(np.isin(rows, self.dense_rows))
+        dense_slots = np.flatnonzero(np.isin(rows, self.dense_rows)) if self.dense_rows.size else rows[:0]
         if dense_slots.size:
             pick = np.searchsorted(self.dense_rows, rows[dense_slots])
             both = real_matmul(np.vstack([self.Cu[pick], self.Cv[pick]]), u)

@@ -352,7 +352,7 @@ def _refine(
     hopeless = np.zeros(todo.size, bool)
     if tried.any():
         sub = todo[tried]
-        u1, beta1, reach = first.correct(u[:, :, sub], phi[:, sub], rho[sub])
+        u1, beta1, reach = first.correct(u[:, :, sub], phi[:, sub], rho[sub], nu[sub])
         u1[zi, zj] = 0.0
         passed = accept(u1, delta_s[:, :, tried] + beta1[None], nu[sub], s[sub])
         u[:, :, sub] = u1

@@ -323,6 +323,29 @@ def test_the_output_start_certificate_bounds_the_actual_error(name):
     assert np.all(bound <= 1e-8 * np.abs(y))  # and it is tight enough to accept the start everywhere here
 
 
+def test_folding_the_s_terms_into_the_residues_keeps_the_start_within_its_rounding_bound():
+    """``s (αS + βQ) = 2α + (ασ − βω)S + (αω + βσ)Q``: the folded start is the unfolded one up to its bound."""
+    model = bd.calibrated_model(posture="seated")
+    A, B, B1 = base_drive(model)
+    C, D = np.hstack([np.eye(model.n), np.zeros((model.n, model.n))]), np.zeros((model.n, 1))
+    real = realise(A, B, B1, C, D, None, np.linalg.eigvals(A))
+    modal = ModalInverse(real.As, modal_basis(real.As), real.U, real.E)
+    first = ModalStart(real, modal)
+    nu = 2 * np.pi * np.geomspace(0.1, 1000.0, 800) / real.omega0
+    phi = first.factors(nu)
+    assert phi.shape[0] == first.n + 1 < first.n_terms  # half the terms of the two sources
+    folded = first.start_res @ phi
+    full = first._residual_factors(phi, nu)  # [S; Q; R; s S; s Q; s R; 1; s]
+    terms = np.zeros((first.n_terms, real.U.size, 1))
+    for k, b in enumerate([real.B0, real.B1]):  # the unfolded residues of each source, as the state start had them
+        hp, hr = modal.yp @ b, modal.yr @ b
+        terms[k * first.n : (k + 1) * first.n] = first._pole_residues(modal.vp[real.U], modal.vr[real.U], hp, hr)
+    unfolded = terms.reshape(first.n_terms, -1).T @ full
+    allowed = (first.n_terms + 8) * np.finfo(float).eps * (first.abs_start_res @ np.abs(phi))
+    assert np.all(np.abs(folded - unfolded) <= 2 * allowed)  # each within the rounding both sums may have
+    assert np.max(np.abs(folded - unfolded)) < 1e-13 * np.max(np.abs(unfolded))  # normwise: round-off
+
+
 def test_an_output_that_cancels_leaves_the_output_start_for_the_state_route(monkeypatch):
     """``F_base − M_total`` vanishes at 0 Hz: there the output start fails its test and the state route decides."""
     model = bd.standing_model()
