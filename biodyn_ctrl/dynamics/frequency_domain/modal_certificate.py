@@ -434,10 +434,11 @@ class ModalStart:
             k = np.where(rho < 1, rho / (1 - rho), np.inf)
         return k * self.full_inverse_norm(fl) * r_norm
 
-    def start_rounding(self, phi: np.ndarray) -> np.ndarray:
+    def start_rounding(self, phi: np.ndarray, ws=None) -> np.ndarray:
         """``γ |res| |φ|``: the rounding of the start's sum, componentwise, ``(|U|, m, F)``."""
         gamma_s = (self.n_terms + 8) * EPS
-        out = (self.abs_start_res @ np.abs(phi)) * gamma_s
+        out = self.abs_start_res @ np.abs(phi, out=work_array(ws, "abs_phi", phi.shape))
+        out *= gamma_s
         return out.reshape(self.real.U.size, self.m, phi.shape[1])
 
     def prepare_correction(self) -> None:
@@ -452,7 +453,7 @@ class ModalStart:
         self.hmax = (np.abs(hres) * scale[None, None, :]).max(axis=2).T.copy()  # (n, terms)
         self.hres32 = (hres * scale[None, None, :]).reshape(self.n_terms, n * m).T.astype(np.float32).copy()
 
-    def correct(self, u: np.ndarray, phi: np.ndarray, rho: np.ndarray, nu: np.ndarray):
+    def correct(self, u: np.ndarray, phi: np.ndarray, rho: np.ndarray, nu: np.ndarray, ws=None):
         """One correction in single precision: ``(u1, β̂, β̂2)``, ``β̂ = ρ/(1−ρ)(‖dz‖∞ + N_M) + N_M`` (normwise).
 
         ``β̂2 = ρ/(1−ρ) ρ ‖dz‖∞`` is what a further step could at best reach (a lower estimate of its bound).
@@ -464,14 +465,15 @@ class ModalStart:
         self.prepare_correction()
         phi = self._residual_factors(phi, nu)
         f = phi.shape[1]
-        phi32 = np.ascontiguousarray(phi, dtype=np.complex64)
-        h = np.empty((n * m, f), np.complex64)
+        phi32 = work_array(ws, "phi32", phi.shape, np.complex64)
+        phi32[...] = phi
+        h = work_array(ws, "h32", (n * m, f), np.complex64)
         np.matmul(self.hres32, phi32.view(np.float32), out=h.view(np.float32))
         h = h.reshape(n, m, f)
         rp = modal.rp
         S, Q, R = (x[:, None, :] for x in (phi32[:rp], phi32[rp : 2 * rp], phi32[2 * rp : n]))
-        q = np.empty_like(h)
-        tmp = np.empty_like(h[:rp])
+        q = work_array(ws, "q32", h.shape, np.complex64)
+        tmp = work_array(ws, "tmp32", h[:rp].shape, np.complex64)
         np.multiply(h[:rp], S, out=q[:rp])
         np.multiply(h[rp : 2 * rp], Q, out=tmp)
         q[:rp] += tmp
@@ -480,13 +482,13 @@ class ModalStart:
         q[rp : 2 * rp] -= tmp
         if modal.rr:
             np.multiply(h[2 * rp :], R, out=q[2 * rp :])
-        dz = np.empty((n, m, f), np.complex64)
+        dz = work_array(ws, "dz32", (n, m, f), np.complex64)
         np.matmul(modal.T32, q.view(np.float32).reshape(n, 2 * m * f), out=dz.view(np.float32).reshape(n, 2 * m * f))
         inv = (1.0 / self.col_scale)[None, :, None]
         u = u + dz[real.U] * inv
         dz_norm = np.abs(dz).max(axis=0) * inv[0]  # ‖dz‖∞ over the full state, (m, F)
         # N_M: rounding of h, of K h and of T q, each ≤ γ32 (n + terms) of its terms (normwise)
-        abs_phi = np.abs(phi)
+        abs_phi = np.abs(phi, out=work_array(ws, "abs_phi", phi.shape))
         eta = self.hmax @ abs_phi  # (n, F): Σ_t max_j |h_t| |φ_t| (scaled)
         k_abs = np.empty_like(eta)
         k_abs[:rp] = abs_phi[:rp] + abs_phi[rp : 2 * rp]

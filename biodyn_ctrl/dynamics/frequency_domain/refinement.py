@@ -195,8 +195,10 @@ def check_finite(**matrices) -> None:
 class _Refiner:
     """The refinement steps on one set of frequencies, with work arrays reused across steps."""
 
-    def __init__(self, real: Realisation, modal: ModalInverse, nu: np.ndarray, m: int, fac: np.ndarray | None = None):
-        self.real, self.modal = real, modal
+    def __init__(
+        self, real: Realisation, modal: ModalInverse, nu: np.ndarray, m: int, fac: np.ndarray | None = None, ws=None
+    ):
+        self.real, self.modal, self.ws = real, modal, ws  # ws: the thread's work arrays (or None: new ones)
         self.set_frequencies(nu, fac)
         self.m = m
         E, U = real.E, real.U
@@ -216,16 +218,18 @@ class _Refiner:
 
     def rhs(self) -> np.ndarray:
         real = self.real
-        b = real.B0[real.E][:, :, None].astype(complex)
-        if real.B1 is not None:
-            b = b + real.B1[real.E][:, :, None] * self.s[None, None, :]
+        if real.B1 is None:
+            return real.B0[real.E][:, :, None].astype(complex)
+        b = work_array(self.ws, "rhs", (real.E.size, real.B0.shape[1], self.nu.size), complex)
+        np.multiply(real.B1[real.E][:, :, None], self.s[None, None, :], out=b)
+        b += real.B0[real.E][:, :, None]
         return b
 
     def residual(self, u: np.ndarray, b: np.ndarray) -> np.ndarray:
         """``B_E − (L0 + s L1 + s² L2) u``: the residual in physical coordinates, ``(|E|, m, F)``."""
         real = self.real
         ne = real.E.size
-        lu = real_matmul(real.L01, u)
+        lu = real_matmul(real.L01, u, out=work_array(self.ws, "lu", (2 * ne,) + u.shape[1:], complex))
         r = lu[ne:]
         r *= self.s  # s L1 u
         r += lu[:ne]  # + L0 u
@@ -241,10 +245,11 @@ class _Refiner:
         """``M̃ r = T_U (jν − Λ)⁻¹ W_E r``."""
         modal = self.modal
         rp = modal.rp
-        h = real_matmul(modal.W_E, r)
+        ws = self.ws
+        h = real_matmul(modal.W_E, r, out=work_array(ws, "h", (modal.W_E.shape[0],) + r.shape[1:], complex))
         S, Q, R = (x[:, None, :] for x in (self.fac[:rp], self.fac[rp : 2 * rp], self.fac[2 * rp :]))
-        q = np.empty_like(h)
-        tmp = np.empty_like(h[:rp])
+        q = work_array(ws, "q", h.shape, complex)
+        tmp = work_array(ws, "tmp", h[:rp].shape, complex)
         hre, him = h[:rp], h[rp : 2 * rp]
         np.multiply(hre, S, out=q[:rp])
         np.multiply(him, Q, out=tmp)
@@ -254,7 +259,7 @@ class _Refiner:
         q[rp : 2 * rp] -= tmp
         if modal.rr:
             np.multiply(h[2 * rp :], R, out=q[2 * rp :])
-        return real_matmul(modal.T_U, q)
+        return real_matmul(modal.T_U, q, out=work_array(ws, "du", (modal.T_U.shape[0],) + q.shape[1:], complex))
 
 
 def _pure_ok(plan: OutputPlan, bound: np.ndarray, absu: np.ndarray, tau: float, nu: np.ndarray, ws=None) -> np.ndarray:
@@ -342,7 +347,7 @@ def _refine(
         return u, route
     # step 1: the correction of the exact residual, in single precision
     todo = np.flatnonzero(~ok)
-    delta_s = first.start_rounding(phi[:, todo])
+    delta_s = first.start_rounding(phi[:, todo], ws)
     tried = np.ones(todo.size, bool)
     if not no_fallback and not plan.tested.size:
         # step 1 keeps the start's own rounding (its residual is that of the exact sum): where that alone
@@ -352,7 +357,7 @@ def _refine(
     hopeless = np.zeros(todo.size, bool)
     if tried.any():
         sub = todo[tried]
-        u1, beta1, reach = first.correct(u[:, :, sub], phi[:, sub], rho[sub], nu[sub])
+        u1, beta1, reach = first.correct(u[:, :, sub], phi[:, sub], rho[sub], nu[sub], ws)
         u1[zi, zj] = 0.0
         passed = accept(u1, delta_s[:, :, tried] + beta1[None], nu[sub], s[sub])
         u[:, :, sub] = u1
@@ -367,7 +372,7 @@ def _refine(
         return u, route
     # step 2: the direct residual of the stored iterate (double), which also removes the start's rounding
     todo = todo[~ok1 & ~hopeless]
-    work = _Refiner(real, modal, nu[todo], m, fac=phi[: first.n, todo])  # the start's factors, not made again
+    work = _Refiner(real, modal, nu[todo], m, fac=phi[: first.n, todo], ws=ws)  # the start's factors, not made again
     rho_t = rho[todo]
     gamma = (real.As.shape[0] + 2) * EPS
     l0, l1, l2 = real.L_norms
@@ -382,13 +387,13 @@ def _refine(
     ut += du
     ut[zi, zj] = 0.0
     a_nu = np.abs(nu_t)
-    absbuf = np.empty(ut.shape)
+    absbuf = work_array(ws, "abs_du", ut.shape)
     dz = abs_max(du, absbuf)
     if real.P.size:
         scaled = absbuf[real.pos_in_U]
         scaled *= (a_nu[None, :] * vel)[:, None, :]
         dz = np.maximum(dz, scaled.max(axis=0))
-    r_norm = abs_max(r, np.empty(r.shape))
+    r_norm = abs_max(r, work_array(ws, "abs_r", r.shape))
     psi = b_norm + (l0 + a_nu * l1 + a_nu**2 * l2)[None, :] * np.abs(ut).max(axis=0)
     noise = gamma * m_norm[None, :] * psi  # ≥ ‖M̃ δr‖∞, δr the rounding of the residual
     noise_m = gamma * m_norm[None, :] * r_norm  # ≥ the rounding of applying M̃
