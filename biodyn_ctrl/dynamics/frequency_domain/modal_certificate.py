@@ -57,14 +57,28 @@ def dd_add(ah, al, bh, bl):
 
 
 def dd_matmul(a: np.ndarray, b: np.ndarray):
-    """``a @ b`` of double matrices in double-double, ``(hi, lo)``: exact products, pairwise dd sums."""
-    hi, lo = two_prod(a[:, :, None], b[None, :, :])  # (i, k, j), exact
-    while hi.shape[1] > 1:
-        if hi.shape[1] % 2:
-            hi = np.concatenate([hi, np.zeros_like(hi[:, :1])], axis=1)
-            lo = np.concatenate([lo, np.zeros_like(lo[:, :1])], axis=1)
-        hi, lo = dd_add(hi[:, 0::2], lo[:, 0::2], hi[:, 1::2], lo[:, 1::2])
-    return hi[:, 0], lo[:, 0]
+    """``a @ b`` of double matrices in double-double, ``(hi, lo)``: exact products, pairwise dd sums.
+
+    Only the nonzero entries of each row of ``a`` are multiplied (an exact zero adds nothing): each row's
+    nonzero columns are gathered, padded with zeros to the power of two ``w`` at or above the longest row
+    (a state matrix ``[[0, I], [−M⁻¹K, −M⁻¹C]]`` has a handful per row), and the ``w`` exact products of
+    each entry of the result are summed in a pairwise tree of double-double additions, the first half of
+    the products with the second at each level.
+    """
+    n, k = a.shape
+    nonzero = a != 0
+    width = 1 << (max(int(nonzero.sum(axis=1).max(initial=0)), 1) - 1).bit_length()
+    if width > k:  # the tree needs ``width`` columns: zero columns of a against zero rows of b
+        a = np.hstack([a, np.zeros((n, width - k))])
+        b = np.vstack([b, np.zeros((width - k, b.shape[1]))])
+        nonzero = a != 0
+    cols = np.argsort(~nonzero, axis=1, kind="stable")[:, :width]  # each row's nonzero columns first
+    values = np.take_along_axis(a, cols, axis=1).T[:, :, None]  # (w, n, 1): zeros after each row's last
+    hi, lo = two_prod(values, b[cols.T])  # (w, n, j), exact
+    while hi.shape[0] > 1:
+        half = hi.shape[0] // 2
+        hi, lo = dd_add(hi[:half], lo[:half], hi[half:], lo[half:])
+    return hi[0], lo[0]
 
 
 def dd_sub(x, y):
@@ -225,15 +239,18 @@ class ModalStart:
         sources = [real.B0] + ([] if real.B1 is None else [real.B1])
         self.two = len(sources) == 2
         start_res, resid_res, consts, cs, gs = [], [], [], [], []
-        for b in sources:
-            hp = modal.yp @ b  # Y B for the members Im λ > 0: exact numbers from here on
-            hr = modal.yr @ b if rr else np.zeros((0, m))
+        b_all = np.hstack(sources)
+        hp_all = np.hstack([modal.yp @ b for b in sources])  # Y B for the members Im λ > 0: exact from here on
+        hr_all = np.hstack([modal.yr @ b for b in sources]) if rr else np.zeros((0, b_all.shape[1]))
+        # g = B − V h = B − 2 Re(Vp hp) − Vr hr, in double-double (every source's columns in one product)
+        two = dd_matmul(np.hstack([vp.real, -vp.imag, 0.5 * vr]), np.vstack([hp_all.real, hp_all.imag, hr_all]))
+        g_all = dd_sub((b_all, np.zeros_like(b_all)), (2 * two[0], 2 * two[1]))
+        g_all = g_all[0] + g_all[1]
+        for k_src in range(len(sources)):
+            columns = slice(k_src * m, (k_src + 1) * m)
+            hp, hr, g = hp_all[:, columns], hr_all[:, columns], g_all[:, columns]
             start_res.append(self._pole_residues(vp[real.U], vr[real.U], hp, hr))
             resid_res.append(self._pole_residues(fp, fr, hp, hr))
-            # g = B − V h = B − 2 Re(Vp hp) − Vr hr, in double-double
-            two = dd_matmul(np.hstack([vp.real, -vp.imag, 0.5 * vr]), np.vstack([hp.real, hp.imag, hr]))
-            g = dd_sub((b, np.zeros_like(b)), (2 * two[0], 2 * two[1]))
-            g = g[0] + g[1]
             consts.append(g)
             h_all = np.vstack([hp, hp.conj(), hr.astype(complex)])  # (n, m)
             cs.append(F[:, :, None] * h_all[None, :, :])  # c_t = F_t h_t: (rows, t, m)
@@ -265,7 +282,7 @@ class ModalStart:
         c0 = np.zeros((nU, m))  # on 1
         alam = np.abs(lam)
         for k_src, (c, g) in enumerate(zip(cs, gs, strict=True)):
-            yc = np.abs(np.einsum("kn,ntj->ktj", Y, c))  # |Y_k c_t|, (k, t, m)
+            yc = np.abs((Y @ c.reshape(n, -1)).reshape(n, n, m))  # |Y_k c_t|, (k, t, m)
             yg = np.abs(Y @ g)  # (k, m)
             if k_src == 0:  # Σ_k |V_ik| |f_k| (|Y_k g0| + Σ_t |Y_k c_t| |f_k f_t|)
                 single = yg
