@@ -73,6 +73,7 @@ __all__ = [
     "as_system",
     "subsystem",
     "to_statespace",
+    "checked_signals",
     "signal_names",
     "signal_units",
     "select_names",
@@ -413,6 +414,45 @@ def _refuse_outputs_of_the_other_excitation(model, excitation: str, outputs, ava
             raise BiodynError("outputs", name, f"is an output of excitation='{other}', not of '{excitation}'; {fix}")
 
 
+def checked_signals(model, excitation: str | None = None, *, inputs=None, outputs=None) -> dict:
+    """What :func:`to_statespace` checks (raising as it does), without building the system.
+
+    Returns
+    -------
+    dict
+        ``excitation``; ``inputs``, ``outputs``: the system's labels; ``all``: :func:`signal_names`; ``index``:
+        the labels' positions in it (inputs, outputs); ``vectors``: :func:`support_vectors` of each support.
+
+    Examples
+    --------
+    >>> from biodyn_ctrl import LumpedModel
+    >>> checked_signals(LumpedModel({"m": 1.0}, [("m", "ground", 100.0)]), outputs="F_base")["outputs"]
+    ['F_base']
+    """
+    check_model(model)
+    excitation = infer_excitation(excitation, inputs)
+    names = signal_names(model, excitation)
+    if excitation == "base" and not _has_ground(model):
+        raise BiodynError(
+            "excitation",
+            excitation,
+            f"model {model.name!r} has no spring or damper to 'ground', so a moving platform cannot drive it; "
+            "add an element to ground, or name force inputs (inputs='F_<dof>') or excitation='force'",
+        )
+    if excitation == "base":
+        _refuse_missing_support(model, inputs, names["inputs"])
+    input_idx = _select("inputs", inputs, names["inputs"])
+    _refuse_outputs_of_the_other_excitation(model, excitation, outputs, names["outputs"])
+    output_idx = _select("outputs", outputs, names["outputs"])
+    vectors = {s: support_vectors(model, s) for s in support_names(model)[0]} if excitation == "base" else {}
+    for dof in model.dofs:
+        check_signal_name("masses", dof)
+    for group in model.input_groups:
+        check_signal_name("input_groups", group)
+    chosen = {"inputs": [names["inputs"][i] for i in input_idx], "outputs": [names["outputs"][i] for i in output_idx]}
+    return chosen | {"excitation": excitation, "all": names, "vectors": vectors, "index": (input_idx, output_idx)}
+
+
 def to_statespace(model, excitation: str | None = None, *, inputs=None, outputs=None) -> control.StateSpace:
     """The model as a named :class:`control.StateSpace` (time in s, ``s`` in rad/s).
 
@@ -467,22 +507,8 @@ def to_statespace(model, excitation: str | None = None, *, inputs=None, outputs=
     >>> to_statespace(osc).input_labels
     ['a_base']
     """
-    check_model(model)
-    excitation = infer_excitation(excitation, inputs)
-    names = signal_names(model, excitation)
-    if excitation == "base" and not _has_ground(model):
-        raise BiodynError(
-            "excitation",
-            excitation,
-            f"model {model.name!r} has no spring or damper to 'ground', so a moving platform cannot drive it; "
-            "add an element to ground, or name force inputs (inputs='F_<dof>') or excitation='force'",
-        )
-    if excitation == "base":
-        _refuse_missing_support(model, inputs, names["inputs"])
-    input_idx = _select("inputs", inputs, names["inputs"])
-    _refuse_outputs_of_the_other_excitation(model, excitation, outputs, names["outputs"])
-    output_idx = _select("outputs", outputs, names["outputs"])
-
+    checked = checked_signals(model, excitation, inputs=inputs, outputs=outputs)
+    excitation, names, (input_idx, output_idx) = checked["excitation"], checked["all"], checked["index"]
     n = model.n
     minv = 1.0 / np.diag(model.M)  # M is diagonal (point masses)
     stiff = minv[:, None] * model.K  # M⁻¹K
@@ -499,12 +525,7 @@ def to_statespace(model, excitation: str | None = None, *, inputs=None, outputs=
         c_matrix = np.vstack([displacement, velocity, acceleration])
         d_matrix = np.vstack([np.zeros_like(forces), np.zeros_like(forces), minv[:, None] * forces])
     else:
-        a_matrix, b_matrix, c_matrix, d_matrix = _base_matrices(model, a_matrix, acceleration, displacement)
-
-    for dof in model.dofs:
-        check_signal_name("masses", dof)
-    for group in model.input_groups:
-        check_signal_name("input_groups", group)
+        a_matrix, b_matrix, c_matrix, d_matrix = _base_matrices(model, a_matrix, acceleration, displacement, checked)
     return control.ss(
         a_matrix,
         b_matrix[:, input_idx],
@@ -512,8 +533,8 @@ def to_statespace(model, excitation: str | None = None, *, inputs=None, outputs=
         d_matrix[np.ix_(output_idx, input_idx)],
         name=system_name(model),
         states=names["states"],
-        inputs=[names["inputs"][i] for i in input_idx],
-        outputs=[names["outputs"][i] for i in output_idx],
+        inputs=checked["inputs"],
+        outputs=checked["outputs"],
     )
 
 
@@ -537,7 +558,7 @@ def _refuse_missing_support(model, inputs, available: list[str]) -> None:
             raise BiodynError("inputs", name, reason)
 
 
-def _base_matrices(model, a_body: np.ndarray, acceleration: np.ndarray, displacement: np.ndarray):
+def _base_matrices(model, a_body: np.ndarray, acceleration: np.ndarray, displacement: np.ndarray, checked: dict):
     """``A, B, C, D`` under base excitation, with the supports' forces and any separate supports.
 
     ``z'' = −M⁻¹K z − M⁻¹C z' − 1 a_base + M⁻¹(k_s w_s + c_s w_s')``, so ``a = z'' + a_base``
@@ -545,7 +566,7 @@ def _base_matrices(model, a_body: np.ndarray, acceleration: np.ndarray, displace
     """
     n = model.n
     supports, separate = support_names(model)
-    vectors = {s: support_vectors(model, s) for s in supports}
+    vectors = checked["vectors"]
     m = len(separate)
     minv = 1.0 / model.masses
     # the separate supports' coupling: columns of w_s, w_s' in the body's accelerations

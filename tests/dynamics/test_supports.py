@@ -128,3 +128,5 @@ def test_bad_support_metadata_is_refused(metadata, match):
     model = LumpedModel({"m": 1.0}, [("m", "ground", 100.0, "K1")], metadata=metadata)
     with pytest.raises(BiodynError, match=match):
         bd.to_statespace(model, "base")
+    with pytest.raises(BiodynError, match=match):  # the named responses check as to_statespace does
+        bd.apparent_mass(model, [1.0])

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from biodyn_ctrl import BiodynError, LumpedModel
-from biodyn_ctrl.dynamics.systems import signal_names, signal_units, to_statespace
+from biodyn_ctrl.dynamics.systems import checked_signals, signal_names, signal_units, to_statespace
 
 K1, K2, C1, C2 = 3000.0, 1000.0, 6.0, 2.0
 
@@ -282,3 +282,38 @@ def test_short_system_names_keep_python_control_messages_and_titles_short(tmp_pa
     control.bode_plot(body.to_statespace(inputs=["F_feet"], outputs=["a_head"]))
     assert plt.gcf().get_suptitle() == "Bode plot for standing"
     plt.close("all")
+
+
+CALLS = [
+    ("chain", {}),
+    ("chain", {"excitation": "force", "inputs": ["F_both", "F_a"], "outputs": ["a_b", "x_a"]}),
+    ("chain", {"outputs": ["F_base", "a_a"]}),
+    ("chain", {"inputs": ["F_c"]}),
+    ("chain", {"excitation": "force", "outputs": ["z_a"]}),
+    ("chain", {"outputs": ["x_a"]}),
+    ("chain", {"outputs": ["a_a", "a_a"]}),
+    ("chain", {"inputs": []}),
+    ("chain", {"excitation": "seat"}),
+    ("chain", {"inputs": "a_footrest"}),
+    ("free", {"excitation": "base"}),
+    ("bad dof", {}),
+    ("bad support", {}),
+    ("text", {}),
+]
+
+
+@pytest.mark.parametrize(("which", "options"), CALLS)
+def test_checked_signals_accepts_and_refuses_what_to_statespace_does(request, which, options):
+    bad_dof = LumpedModel({"m.1": 1.0}, [("m.1", "ground", 100.0)])
+    bad_support = LumpedModel({"m": 1.0}, [("m", "ground", 100.0, "K1")], metadata={"supports": {"seat": ["K9"]}})
+    model = {"bad dof": bad_dof, "bad support": bad_support, "text": "body.yaml"}.get(which)
+    model = request.getfixturevalue(which) if model is None else model
+    try:
+        system = to_statespace(model, **options)
+    except BiodynError as error:
+        with pytest.raises(BiodynError) as checked:
+            checked_signals(model, **options)
+        assert str(checked.value) == str(error)
+        return
+    checked = checked_signals(model, **options)
+    assert checked["inputs"] == system.input_labels and checked["outputs"] == system.output_labels

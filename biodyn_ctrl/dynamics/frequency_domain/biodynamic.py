@@ -30,7 +30,7 @@ import numpy as np
 from biodyn_ctrl.dynamics.frequency_domain.refinement import refined_response
 from biodyn_ctrl.dynamics.frequency_domain.responses import POINTWISE_RTOL
 from biodyn_ctrl.dynamics.frequency_domain.result import FrequencyResponse
-from biodyn_ctrl.dynamics.systems import to_statespace
+from biodyn_ctrl.dynamics.systems import checked_signals
 from biodyn_ctrl.errors import BiodynError, did_you_mean
 from biodyn_ctrl.validation import frequencies_hz
 
@@ -104,12 +104,12 @@ def _base_response(model, freqs_hz, outputs: list[str]) -> FrequencyResponse:
     ``F_base = m_0 a_base + Σ m_i a_i``. Frequencies on an undamped pole are refused as
     by the state space (:func:`~biodyn_ctrl.dynamics.frequency_domain.refinement.refuse_on_poles`).
     """
-    system = to_statespace(model, "base", outputs=outputs)  # validates the model and names
-    if system.ninputs != 1:
+    signals = checked_signals(model, "base", outputs=outputs)  # the model and names, as to_statespace checks them
+    if len(signals["inputs"]) != 1:
         raise BiodynError(
             "model",
             model.name,
-            f"has supports that move on their own (inputs {system.input_labels}), so a response to one platform "
+            f"has supports that move on their own (inputs {signals['inputs']}), so a response to one platform "
             "is not defined; build it with them on the platform (seated_model(footrest='base')), or use "
             "to_statespace(model, 'base') for each input",
         )
@@ -121,7 +121,7 @@ def _base_response(model, freqs_hz, outputs: list[str]) -> FrequencyResponse:
     offset = np.array([getattr(model, "base_mass", 0.0) if name == "F_base" else 0.0 for name in outputs])
     y, _ = refined_response(A, B0, B1, rows, offset[:, None], None, 2 * np.pi * freqs, rtol=POINTWISE_RTOL)
     response = np.transpose(y, (2, 0, 1))
-    return FrequencyResponse(freqs, response, tuple(system.output_labels), ("a_base",), None, ABSOLUTE_ROUTE)
+    return FrequencyResponse(freqs, response, tuple(signals["outputs"]), ("a_base",), None, ABSOLUTE_ROUTE)
 
 
 def apparent_mass(model, freqs_hz, *, normalized: bool = False) -> FrequencyResponse:
