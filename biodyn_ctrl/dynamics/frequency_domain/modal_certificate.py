@@ -59,22 +59,17 @@ def dd_add(ah, al, bh, bl):
 def dd_matmul(a: np.ndarray, b: np.ndarray):
     """``a @ b`` of double matrices in double-double, ``(hi, lo)``: exact products, pairwise dd sums.
 
-    Only the nonzero entries of each row of ``a`` are multiplied (an exact zero adds nothing): each row's
-    nonzero columns are gathered, padded with zeros to the power of two ``w`` at or above the longest row
-    (a state matrix ``[[0, I], [−M⁻¹K, −M⁻¹C]]`` has a handful per row), and the ``w`` exact products of
-    each entry of the result are summed in a pairwise tree of double-double additions, the first half of
-    the products with the second at each level.
+    Only the nonzero entries of ``a`` are multiplied (an exact zero adds nothing; a state matrix
+    ``[[0, I], [−M⁻¹K, −M⁻¹C]]`` has a handful per row): the exact products of row ``i`` go to slots
+    ``0, 1, …`` of ``(w, n, j)`` arrays of zeros, ``w`` the power of two at or above the longest row, and
+    are summed in a pairwise tree of double-double additions, the first half of the slots with the second.
     """
-    n, k = a.shape
-    nonzero = a != 0
-    width = 1 << (max(int(nonzero.sum(axis=1).max(initial=0)), 1) - 1).bit_length()
-    if width > k:  # the tree needs ``width`` columns: zero columns of a against zero rows of b
-        a = np.hstack([a, np.zeros((n, width - k))])
-        b = np.vstack([b, np.zeros((width - k, b.shape[1]))])
-        nonzero = a != 0
-    cols = np.argsort(~nonzero, axis=1, kind="stable")[:, :width]  # each row's nonzero columns first
-    values = np.take_along_axis(a, cols, axis=1).T[:, :, None]  # (w, n, 1): zeros after each row's last
-    hi, lo = two_prod(values, b[cols.T])  # (w, n, j), exact
+    n = a.shape[0]
+    rows, cols = np.nonzero(a)  # row by row
+    slot = np.arange(rows.size) - np.searchsorted(rows, rows)  # the place of each entry in its row
+    width = 1 << int(slot.max(initial=0)).bit_length()
+    hi, lo = np.zeros((2, width, n, b.shape[1]))
+    hi[slot, rows], lo[slot, rows] = two_prod(a[rows, cols][:, None], b[cols])  # exact
     while hi.shape[0] > 1:
         half = hi.shape[0] // 2
         hi, lo = dd_add(hi[:half], lo[:half], hi[half:], lo[half:])
