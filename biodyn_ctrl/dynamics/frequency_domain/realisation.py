@@ -262,8 +262,7 @@ def _pairs(As, B0, B1):
     targets = np.argmax(As[rows] != 0, axis=1) if rows.size else np.zeros(0, int)
     keep = (targets != rows) & ~single[targets]
     rows, targets = rows[keep], targets[keep]
-    unique, counts = np.unique(targets, return_counts=True)
-    keep = ~np.isin(targets, unique[counts > 1])  # two positions with one velocity: no pair
+    keep = np.bincount(targets, minlength=As.shape[0])[targets] == 1  # two positions with one velocity: no pair
     return rows[keep], targets[keep]
 
 
@@ -360,8 +359,7 @@ def realise(A, B0, B1, C, D0, D1, poles) -> Realisation:
     B1s = None if B1 is None else B1 / scale[:, None]  # s B1 = jν ω0 B1
     P, V = _pairs(As, B0s, B1s)
     alpha = As[P, V]
-    U = np.setdiff1d(np.arange(n), V)
-    E = np.setdiff1d(np.arange(n), P)
+    U, E = (np.flatnonzero(np.bincount(x, minlength=n) == 0) for x in (V, P))  # the states kept, the rows kept
     pos_in_U = np.searchsorted(U, P)
     vel_in_E = np.searchsorted(E, V)
     L0 = -As[np.ix_(E, U)]
@@ -375,12 +373,13 @@ def realise(A, B0, B1, C, D0, D1, poles) -> Realisation:
     plan = _plan(A, B0, B1, C, D0, D1, scale, omega0, U, V, P, alpha, pos_in_U)
     # structural zeros: state i is reached from input j only along nonzero entries of A (exactly 0 otherwise)
     reach = (B0 != 0) if B1 is None else (B0 != 0) | (B1 != 0)
-    pattern = (A != 0).astype(np.int64)
+    pattern = (A != 0).astype(float)  # counts of paths are small integers, exact in floating point
+    reached = np.count_nonzero(reach)
     for _ in range(n):  # at most n steps of a boolean closure (once per system)
-        grown = reach | ((pattern @ reach.astype(np.int64)) > 0)
-        if np.array_equal(grown, reach):
+        reach = reach | ((pattern @ reach) > 0)
+        if np.count_nonzero(reach) == reached:  # it only grows: the same count is the same set
             break
-        reach = grown
+        reached = np.count_nonzero(reach)
     zero = np.nonzero(~reach[U])
     return Realisation(
         As, B0s, B1s, omega0, U, E, P, V, alpha, pos_in_U, vel_in_E, np.vstack([L0, L1]), norms, plan, zero
