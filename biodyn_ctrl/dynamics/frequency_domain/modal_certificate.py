@@ -59,14 +59,23 @@ def dd_add(ah, al, bh, bl):
 
 
 def dd_matmul(a: np.ndarray, b: np.ndarray):
-    """``a @ b`` of double matrices in double-double, ``(hi, lo)``: exact products, pairwise dd sums."""
-    hi, lo = two_prod(a[:, :, None], b[None, :, :])  # (i, k, j), exact
-    while hi.shape[1] > 1:
-        if hi.shape[1] % 2:
-            hi = np.concatenate([hi, np.zeros_like(hi[:, :1])], axis=1)
-            lo = np.concatenate([lo, np.zeros_like(lo[:, :1])], axis=1)
-        hi, lo = dd_add(hi[:, 0::2], lo[:, 0::2], hi[:, 1::2], lo[:, 1::2])
-    return hi[:, 0], lo[:, 0]
+    """``a @ b`` of double matrices in double-double, ``(hi, lo)``: exact products, pairwise dd sums.
+
+    Only the nonzero entries of ``a`` are multiplied (an exact zero adds nothing; a state matrix
+    ``[[0, I], [−M⁻¹K, −M⁻¹C]]`` has a handful per row): the exact products of row ``i`` go to slots
+    ``0, 1, …`` of ``(w, n, j)`` arrays of zeros, ``w`` the power of two at or above the longest row, and
+    are summed in a pairwise tree of double-double additions, the first half of the slots with the second.
+    """
+    n = a.shape[0]
+    rows, cols = np.nonzero(a)  # row by row
+    slot = np.arange(rows.size) - np.searchsorted(rows, rows)  # the place of each entry in its row
+    width = 1 << int(slot.max(initial=0)).bit_length()
+    hi, lo = np.zeros((2, width, n, b.shape[1]))
+    hi[slot, rows], lo[slot, rows] = two_prod(a[rows, cols][:, None], b[cols])  # exact
+    while hi.shape[0] > 1:
+        half = hi.shape[0] // 2
+        hi, lo = dd_add(hi[:half], lo[:half], hi[half:], lo[half:])
+    return hi[0], lo[0]
 
 
 def dd_sub(x, y):
@@ -227,15 +236,18 @@ class ModalStart:
         sources = [real.B0] + ([] if real.B1 is None else [real.B1])
         self.two = len(sources) == 2
         start_res, resid_res, consts, cs, gs = [], [], [], [], []
-        for b in sources:
-            hp = modal.yp @ b  # Y B for the members Im λ > 0: exact numbers from here on
-            hr = modal.yr @ b if rr else np.zeros((0, m))
+        b_all = np.hstack(sources)
+        hp_all = np.hstack([modal.yp @ b for b in sources])  # Y B for the members Im λ > 0: exact from here on
+        hr_all = np.hstack([modal.yr @ b for b in sources]) if rr else np.zeros((0, b_all.shape[1]))
+        # g = B − V h = B − 2 Re(Vp hp) − Vr hr, in double-double (every source's columns in one product)
+        two = dd_matmul(np.hstack([vp.real, -vp.imag, 0.5 * vr]), np.vstack([hp_all.real, hp_all.imag, hr_all]))
+        g_all = dd_sub((b_all, np.zeros_like(b_all)), (2 * two[0], 2 * two[1]))
+        g_all = g_all[0] + g_all[1]
+        for k_src in range(len(sources)):
+            columns = slice(k_src * m, (k_src + 1) * m)
+            hp, hr, g = hp_all[:, columns], hr_all[:, columns], g_all[:, columns]
             start_res.append(self._pole_residues(vp[real.U], vr[real.U], hp, hr))
             resid_res.append(self._pole_residues(fp, fr, hp, hr))
-            # g = B − V h = B − 2 Re(Vp hp) − Vr hr, in double-double
-            two = dd_matmul(np.hstack([vp.real, -vp.imag, 0.5 * vr]), np.vstack([hp.real, hp.imag, hr]))
-            g = dd_sub((b, np.zeros_like(b)), (2 * two[0], 2 * two[1]))
-            g = g[0] + g[1]
             consts.append(g)
             h_all = np.vstack([hp, hp.conj(), hr.astype(complex)])  # (n, m)
             cs.append(F[:, :, None] * h_all[None, :, :])  # c_t = F_t h_t: (rows, t, m)
@@ -268,7 +280,7 @@ class ModalStart:
         c0 = np.zeros((nU, m))  # on 1
         alam = np.abs(lam)
         for k_src, (c, g) in enumerate(zip(cs, gs, strict=True)):
-            yc = np.abs(np.einsum("kn,ntj->ktj", Y, c))  # |Y_k c_t|, (k, t, m)
+            yc = np.abs((Y @ c.reshape(n, -1)).reshape(n, n, m))  # |Y_k c_t|, (k, t, m)
             yg = np.abs(Y @ g)  # (k, m)
             if k_src == 0:  # Σ_k |V_ik| |f_k| (|Y_k g0| + Σ_t |Y_k c_t| |f_k f_t|)
                 single = yg
