@@ -10,6 +10,7 @@ Modules::
     blocks        how that route splits its frequencies: blocks, and the threads that run them
     realisation   the exactly rescaled realisation it works on: velocity pairs, outputs by structure
     modal_certificate  its modal start, the bound on the start's error, one single-precision correction
+    output_start  few dense outputs (the apparent mass) made from their own residues, with their bound
     pole_residue  the modal route: poles, refined residues, one matrix product
     biodynamic    apparent mass, transmissibility, impedance, absorbed power (absolute coordinates)
     channels      single channels as transfer functions: zeros, poles, gain, coefficients

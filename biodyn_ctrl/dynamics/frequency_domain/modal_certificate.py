@@ -19,12 +19,11 @@ keeps them upper bounds.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from biodyn_ctrl.dynamics.frequency_domain.blocks import work_array
-from biodyn_ctrl.dynamics.frequency_domain.realisation import EPS, Realisation
+from biodyn_ctrl.dynamics.frequency_domain.output_start import OutputStart
+from biodyn_ctrl.dynamics.frequency_domain.realisation import EPS, Realisation, single_precision
 
 __all__ = ["ModalInverse", "ModalStart", "dd_matmul", "two_prod"]
 
@@ -319,7 +318,7 @@ class ModalStart:
         width = 2 * half + 1
         rounding = np.concatenate([fold(r1), np.zeros((nU, m, half)), r0[:, :, None]], axis=2).reshape(nU * m, width)
         cert = np.concatenate([fold(c1), fold(c2), c0[:, :, None]], axis=2).reshape(nU * m, width) + rounding
-        self.cert_scale, self.cert32, self.cert_inflate = _single_precision(cert)
+        self.cert_scale, self.cert32, self.cert_inflate = single_precision(cert)
         # ‖R‖∞ normwise, for the ρ term: ‖g0‖ + |ν|‖g1‖ + Σ_t max_rows,j |c_t| |f_t| (+ |ν| …)
         # with |s f| ≤ 1 + |λ||f| for the s terms: ‖R‖∞ ≤ r_const + |ν| r_const_s + r_weight · |f|
         r_single = [fold(np.abs(c).max(axis=(0, 2))) for c in cs]  # (half,) per source
@@ -329,7 +328,7 @@ class ModalStart:
         self.r_const_s = r_const[1] if self.two else 0.0
         self.r_weight = r_single[0] + (r_single[1] * alam_half if self.two else 0.0)
         self.vy_norm = float(np.abs(V).sum(axis=1).max() * np.abs(Y).sum(axis=1).max())
-        self.outputs = _OutputStart.of(real, folded, cert, rounding, gamma_s)
+        self.outputs = OutputStart.of(real, folded, cert, rounding, gamma_s)
 
     @staticmethod
     def _pole_residues(vp, vr, hp, hr):
@@ -414,7 +413,7 @@ class ModalStart:
 
         Only for :attr:`outputs` (every output a dense row ``C_u u + D0``, fewer than the states): ``y = (C_u
         res) φ + D0``, one small GEMM; its bound ``|C_u| (bound of u) + rounding`` is one GEMM of fixed
-        coefficients (:class:`_OutputStart`). It leaves out the rounding of adding ``D0`` (``ε|y|``).
+        coefficients (:class:`~biodyn_ctrl.dynamics.frequency_domain.output_start.OutputStart`). It leaves out the rounding of adding ``D0`` (``ε|y|``).
         """
         out = self.outputs
         f = nu.size
@@ -516,64 +515,3 @@ class ModalStart:
         with np.errstate(divide="ignore"):
             k = np.where(rho < 1, rho / (1.0 - rho), np.inf)[None, :]
         return u, k * (dz_norm + noise_m) + noise_m, k * rho[None, :] * dz_norm
-
-
-def _single_precision(cert: np.ndarray):
-    """``(row scales, cert32, inflation)`` of a non-negative coefficient matrix for a single-precision GEMM.
-
-    The bound is a sum of non-negative terms: single precision with rows scaled by powers of two and the
-    result inflated by ``(1 + 4 (terms + 2) ε32)`` is still an upper bound, at half the cost.
-    """
-    row = cert.max(axis=1)
-    scale = np.where(row > 0, 2.0 ** np.round(np.log2(np.where(row > 0, row, 1.0))), 1.0)
-    inflate = 1.0 + 4 * (cert.shape[1] + 2) * float(np.finfo(np.float32).eps)
-    return scale, (cert / scale[:, None]).astype(np.float32), inflate
-
-
-@dataclass
-class _OutputStart:
-    """Outputs made from their own residues: ``y = (C_u res) φ + D0`` and its certificate (fixed coefficients).
-
-    For every output a dense row on the positions (``C_v = 0``, no ``s`` term in ``D``) and fewer outputs
-    than states, e.g. the apparent mass ``F_base = Σ m_i a_i + m_0``. The bound on ``|y − y*|``:
-
-    * ``|C_u| |e_u|`` with ``|e_u|`` the state certificate (its rows are linear in the basis, so
-      ``|C_u| cert`` is the output's), plus ``Σ_i |C_pi|`` times the normwise ``ρ`` term;
-    * the rounding of the output residues ``C_u res`` (``γ_{|U|+2} |C_u||res|``) and of their sum, on the
-      same terms as the state's own rounding: ``(1 + (|U| + 2)/(terms + 8))`` times its ``|C_u|`` image.
-    """
-
-    rows: int
-    res: np.ndarray  # (p m, terms)
-    d0: np.ndarray  # (p m,)
-    weight: np.ndarray  # Σ_i |C_pi| per (p, j)
-    cert_scale: np.ndarray
-    cert32: np.ndarray
-    cert_inflate: float
-
-    @classmethod
-    def of(cls, real: Realisation, start: np.ndarray, cert: np.ndarray, rounding: np.ndarray, gamma_s: float):
-        """The output start of ``real``, or ``None`` where the outputs do not qualify (or are no fewer than states)."""
-        plan = real.outputs
-        nU, m = real.U.size, plan.m
-        qualifies = (
-            plan.mono_rows.size == 0
-            and np.array_equal(plan.dense_rows, np.arange(plan.p))
-            and plan.p < nU
-            and not np.any(plan.Cv)
-            and (plan.dense_d1 is None or not np.any(plan.dense_d1))
-        )
-        if not qualifies:
-            return None
-        cu = plan.Cu
-        terms = start.shape[0]
-        res = np.einsum("pi,tij->pjt", cu, start).reshape(plan.p * m, terms)
-        abs_cu = np.abs(cu)
-        width = cert.shape[1]
-        extra = 1.0 + 2 * (nU + 2) * EPS / gamma_s  # the rounding part bounds (terms/2 + 5) ε Σ |res||φ| (folded)
-        out_cert = np.einsum("pi,ijc->pjc", abs_cu, cert.reshape(nU, m, width))
-        out_cert += (extra - 1.0) * np.einsum("pi,ijc->pjc", abs_cu, rounding.reshape(nU, m, width))
-        out_cert = out_cert.reshape(plan.p * m, width) * (1.0 + (nU + 4) * EPS)  # the sums' own rounding
-        scale, cert32, inflate = _single_precision(out_cert)
-        weight = np.repeat(abs_cu.sum(axis=1), m) * (1.0 + nU * EPS)
-        return cls(plan.p * m, res, plan.dense_d0.reshape(-1).astype(float), weight, scale, cert32, inflate)

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-__all__ = ["EPS", "Realisation", "OutputPlan", "realise", "real_matmul", "abs_max"]
+__all__ = ["EPS", "Realisation", "OutputPlan", "realise", "real_matmul", "abs_max", "single_precision"]
 
 EPS = np.finfo(float).eps
 
@@ -403,3 +403,15 @@ def abs_max(x: np.ndarray, out: np.ndarray) -> np.ndarray:
         return np.zeros(x.shape[1:])
     np.abs(x, out=out)
     return out.max(axis=0)
+
+
+def single_precision(cert: np.ndarray):
+    """``(row scales, cert32, inflation)`` of a non-negative coefficient matrix for a single-precision GEMM.
+
+    The bound is a sum of non-negative terms: single precision with rows scaled by powers of two and the
+    result inflated by ``(1 + 4 (terms + 2) ε32)`` is still an upper bound, at half the cost.
+    """
+    row = cert.max(axis=1)
+    scale = np.where(row > 0, 2.0 ** np.round(np.log2(np.where(row > 0, row, 1.0))), 1.0)
+    inflate = 1.0 + 4 * (cert.shape[1] + 2) * float(np.finfo(np.float32).eps)
+    return scale, (cert / scale[:, None]).astype(np.float32), inflate
