@@ -13,10 +13,14 @@ to 80 Hz and to 1 kHz. Not a test: timings depend on the machine.
 from __future__ import annotations
 
 import argparse
+import time
 
 import control
 import numpy as np
-from bench_frequency import best_time  # the same timing helper (the script's directory is on sys.path)
+from bench_frequency import (
+    best_time,
+    interleaved_best,
+)  # the shared timing helpers (the script's directory is on sys.path)
 
 from biodyn_ctrl import apparent_mass, standing_model, transmissibility
 from biodyn_ctrl.dynamics.frequency_domain.responses import statespace_response
@@ -58,7 +62,11 @@ def main(argv=None) -> None:
 
 
 def goal_19(body, repeat: int) -> None:
-    """Issue 19: the named responses at 10^4 points against control.frequency_response (goal >= 10x)."""
+    """Issue 19: the named responses at 10^4 points against control.frequency_response (goal >= 10).
+
+    Each pair is timed in interleaved rounds (ours, then python-control, in turn), in wall and in CPU
+    time, so that a change of the machine's load favours neither.
+    """
     f = np.geomspace(0.5, 80.0, 10000)
     cases = {
         "apparent_mass (F_base)": (lambda: apparent_mass(body, f), ["F_base"]),
@@ -67,14 +75,17 @@ def goal_19(body, repeat: int) -> None:
             [f"a_{s}" for s in body.dofs],
         ),
     }
-    print(f"issue 19 goal: named responses, 10^4 points 0.5-80 Hz, best of {repeat}")
+    print(f"issue 19 goal: named responses, 10^4 points 0.5-80 Hz, best of {repeat} interleaved rounds")
     for name, (ours, outputs) in cases.items():
         system = to_statespace(body, "base", outputs=outputs)
-        mine, result = best_time(ours, repeat)
-        ctrl, _ = best_time(lambda system=system: control.frequency_response(system, 2 * np.pi * f), repeat)
+        runs = {"ours": ours, "control": lambda system=system: control.frequency_response(system, 2 * np.pi * f)}
+        wall, results = interleaved_best(runs, repeat)
+        cpu, _ = interleaved_best(runs, repeat, clock=time.process_time)
         print(
-            f"  {name:<32} {mine * 1e3:7.1f} ms; control.frequency_response {ctrl * 1e3:7.1f} ms: "
-            f"{ctrl / mine:5.1f}x (goal >= 10); route {result.method!r}"
+            f"  {name:<32} {wall['ours'] * 1e3:6.1f} ms wall, {cpu['ours'] * 1e3:6.1f} ms CPU; "
+            f"control.frequency_response {wall['control'] * 1e3:6.1f} ms, {cpu['control'] * 1e3:6.1f} ms: "
+            f"{wall['control'] / wall['ours']:5.1f}x wall, {cpu['control'] / cpu['ours']:5.1f}x CPU (goal >= 10); "
+            f"route {results['ours'].method!r}"
         )
 
 

@@ -16,24 +16,10 @@ import time
 
 import control
 import numpy as np
+from bench_frequency import interleaved_best  # the shared timing helpers (the script's directory is on sys.path)
 
 from biodyn_ctrl import Subject, fit, standing_model
 from biodyn_ctrl.studies.fitting import quantity_response
-
-
-def interleaved_best(runs: dict, repeat: int) -> tuple[dict, dict]:
-    """Best wall time in s of each function over ``repeat`` rounds that call each once, in turn.
-
-    Interleaving keeps a change of the machine's load from favouring one method.
-    """
-    times = {name: float("inf") for name in runs}
-    results = {}
-    for _ in range(repeat):
-        for name, function in runs.items():
-            start = time.perf_counter()
-            results[name] = function()
-            times[name] = min(times[name], time.perf_counter() - start)
-    return times, results
 
 
 def loop_apparent_mass(model, freqs):

@@ -40,6 +40,22 @@ def best_time(function, repeat: int) -> tuple[float, object]:
     return min(times), result
 
 
+def interleaved_best(runs: dict, repeat: int, clock=time.perf_counter) -> tuple[dict, dict]:
+    """Best time in s of each function over ``repeat`` rounds that call each once, in turn; and the results.
+
+    Interleaving keeps a change of the machine's load from favouring one method. ``clock``:
+    ``time.perf_counter`` (wall) or ``time.process_time`` (CPU of this process).
+    """
+    times = {name: float("inf") for name in runs}
+    results = {}
+    for _ in range(repeat):
+        for name, function in runs.items():
+            start = clock()
+            results[name] = function()
+            times[name] = min(times[name], clock() - start)
+    return times, results
+
+
 def best_cpu(function, repeat: int) -> float:
     """Best CPU time of this process in s over ``repeat`` calls (steadier than wall time on a busy machine)."""
     times = []

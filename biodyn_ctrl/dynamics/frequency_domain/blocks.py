@@ -21,6 +21,7 @@ import numpy as np
 __all__ = [
     "BLOCK",
     "MIN_BLOCK",
+    "MIN_VALUES_FOR_THREADS",
     "MAX_WORKERS",
     "single_thread",
     "route_workers",
@@ -68,16 +69,25 @@ def single_thread():
     return controller.limit(limits=1, user_api="blas")
 
 
-def route_workers(frequencies: int) -> int:
+#: Values per frequency (states and outputs, times inputs) below which the blocks stay on one thread.
+MIN_VALUES_FOR_THREADS = 100
+
+
+def route_workers(frequencies: int, values: int | None = None) -> int:
     """Threads for the blocks of a route over ``frequencies``: as many as BLAS may use, at most the cores.
 
     The blocks run side by side (numpy and BLAS release the GIL), each product on one BLAS thread, so
     the route uses the cores BLAS would have used -- no more: ``OMP_NUM_THREADS=1`` (or
     ``threadpoolctl.threadpool_limits(1)``, e.g. in a Dask worker) keeps it on one thread. Without
-    threadpoolctl it runs on one thread and leaves the products to BLAS.
+    threadpoolctl it runs on one thread and leaves the products to BLAS. ``values``: the values each
+    frequency makes (``(states + outputs) × inputs``); below :data:`MIN_VALUES_FOR_THREADS` a block's
+    products are too small for a second thread to gain what it costs (measured interleaved on 2 cores:
+    the standing body's apparent mass 7.6 ms on one thread against 10.8 ms on two, its transmissibility
+    13.5 against 17.4 ms, the thesis body's 4 inputs × 45 outputs 21.8 against 19.7 ms).
     """
     controller = _thread_controller()
-    if controller is None or frequencies < 2 * MIN_BLOCK:
+    small = values is not None and values < MIN_VALUES_FOR_THREADS
+    if controller is None or small or frequencies < 2 * MIN_BLOCK:
         return 1
     blas = [lib["num_threads"] for lib in controller.info() if lib.get("user_api") == "blas"]
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)

@@ -439,7 +439,7 @@ def refined_response(
         raise BiodynError("rtol", rtol, "must be a number between 0 and 1")
     poles = np.linalg.eigvals(A) if A.size else np.zeros(0, complex)
     refuse_on_poles(A, omega, poles)
-    workers = route_workers(omega.size)
+    workers = route_workers(omega.size, values=(A.shape[0] + C.shape[0]) * B0.shape[1])
     with single_thread():
         return _respond(A, B0, B1, C, D0, D1, omega, poles, rtol, force_solve, max_steps, no_fallback, workers)
 

@@ -386,7 +386,7 @@ def test_blocks_on_threads_give_the_values_of_one_thread(monkeypatch):
     system = to_statespace(model, "force", inputs=INPUTS)
     results = {}
     for workers in (1, 3):
-        monkeypatch.setattr(refinement, "route_workers", lambda frequencies, workers=workers: workers)
+        monkeypatch.setattr(refinement, "route_workers", lambda frequencies, values=None, workers=workers: workers)
         results[workers] = refined_statespace_response(*matrices(system), omega, diagnostics=True)
     (one, info_one), (three, info_three) = results[1], results[3]
     assert len(blocks.block_edges(omega.size, 3)) - 1 == 3  # three blocks, one per thread
@@ -403,6 +403,9 @@ def test_threads_follow_the_blas_limit():
         assert blocks.route_workers(100_000) == 1
     assert blocks.route_workers(2 * blocks.MIN_BLOCK - 1) == 1
     assert 1 <= blocks.route_workers(100_000) <= blocks.MAX_WORKERS
+    # a response with few values per frequency (one input, a handful of outputs) stays on one thread
+    assert blocks.route_workers(100_000, values=blocks.MIN_VALUES_FOR_THREADS - 1) == 1
+    assert blocks.route_workers(100_000, values=blocks.MIN_VALUES_FOR_THREADS) == blocks.route_workers(100_000)
     edges = blocks.block_edges(10_000, 2)
     sizes = np.diff(edges)
     assert edges[0] == 0 and edges[-1] == 10_000 and sizes.max() <= blocks.BLOCK and (len(sizes) % 2 == 0)
