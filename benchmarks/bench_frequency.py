@@ -154,10 +154,17 @@ def main(argv=None) -> None:
         f"normwise error {errors[fast]:.1e} (goal <= 1e-8)"
     )
     ours = "statespace_response (auto)"
+    # the goal's pair once more in interleaved rounds (ours, then python-control), so that both meet the same load
+    pair = {"ours": runs[ours], "control": python_control}
+    rounds = max(3, args.repeat // 2)
+    wall, _ = interleaved_best(pair, rounds)
+    cpu_pair, _ = interleaved_best(pair, rounds, clock=time.process_time)
     print(
         f"issue 19 goal 1 (default route): {baseline / times[ours]:.1f}x faster in wall time, "
-        f"{baseline_cpu / cpu[ours]:.1f}x in CPU time (goal >= 25); every value within {points[ours]:.1e} of "
-        f"itself, normwise {errors[ours]:.1e} (goal <= 1e-8); route {methods[ours]!r}"
+        f"{baseline_cpu / cpu[ours]:.1f}x in CPU time; in {rounds} interleaved rounds "
+        f"{wall['control'] / wall['ours']:.1f}x wall, {cpu_pair['control'] / cpu_pair['ours']:.1f}x CPU "
+        f"(goal >= 25); every value within {points[ours]:.1e} of itself, normwise {errors[ours]:.1e} "
+        f"(goal <= 1e-8); route {methods[ours]!r}"
     )
 
 
