@@ -295,7 +295,7 @@ class ModalStart:
             c2 += aV[:, None, :] * pq.sum(axis=1).T[None, :, :]
             c2 += np.moveaxis((aV @ pq.reshape(n, -1)).reshape(nU, n, m), 1, 2)
         # the rounding of the start's own sum: γ Σ |res| |φ|, |S|, |Q| ≤ |f| + |f̄|, |s f| ≤ 1 + |λ||f|
-        gamma_s = (self.n_terms + 8) * EPS
+        gamma_s = self.gamma_s = self._start_gamma()
         ares = np.abs(start.reshape(self.n_terms, nU, m))
         r1 = np.zeros((nU, m, n))  # the start's own rounding, apart: an output made from the residues scales it
         r0 = np.zeros((nU, m))
@@ -445,11 +445,20 @@ class ModalStart:
             k = np.where(rho < 1, rho / (1 - rho), np.inf)
         return k * self.full_inverse_norm(fl) * r_norm
 
+    def _start_gamma(self) -> float:
+        """``γ`` of the start's own rounding, on the unfolded residues' terms (``|s f| ≤ 1 + |λ||f|`` for the s ones).
+
+        One source: ``terms + 8`` (the sum, the residues' products, the factors' few ε). Two, folded
+        (:meth:`_fold_s`): a folded pair's ``(|α||σ| + |β||ω|)|S| + (|α||ω| + |β||σ|)|Q|`` reaches
+        ``4 (|α| + |β|)|λ||f|``, twice what the unfolded terms' ``|λ||f|`` carries, so the per-term ``γ`` is
+        doubled: ``2 ((n + 1) + 4 + 8)`` for the ``n + 1`` folded terms, the folding's 4 operations and the 8.
+        """
+        return (2 * (self.n + 13) if self.two else self.n_terms + 8) * EPS
+
     def start_rounding(self, phi: np.ndarray, ws=None) -> np.ndarray:
         """``γ |res| |φ|``: the rounding of the start's sum, componentwise, ``(|U|, m, F)``."""
-        gamma_s = (self.n_terms + 8) * EPS
         out = self.abs_start_res @ np.abs(phi, out=work_array(ws, "abs_phi", phi.shape))
-        out *= gamma_s
+        out *= self.gamma_s
         return out.reshape(self.real.U.size, self.m, phi.shape[1])
 
     def prepare_correction(self) -> None:

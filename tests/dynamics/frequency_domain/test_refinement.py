@@ -341,7 +341,7 @@ def test_folding_the_s_terms_into_the_residues_keeps_the_start_within_its_roundi
         hp, hr = modal.yp @ b, modal.yr @ b
         terms[k * first.n : (k + 1) * first.n] = first._pole_residues(modal.vp[real.U], modal.vr[real.U], hp, hr)
     unfolded = terms.reshape(first.n_terms, -1).T @ full
-    allowed = (first.n_terms + 8) * np.finfo(float).eps * (first.abs_start_res @ np.abs(phi))
+    allowed = first.gamma_s * (first.abs_start_res @ np.abs(phi))
     assert np.all(np.abs(folded - unfolded) <= 2 * allowed)  # each within the rounding both sums may have
     assert np.max(np.abs(folded - unfolded)) < 1e-13 * np.max(np.abs(unfolded))  # normwise: round-off
 
