@@ -25,7 +25,7 @@ from biodyn_ctrl.dynamics.frequency_domain.blocks import work_array
 from biodyn_ctrl.dynamics.frequency_domain.output_start import OutputStart
 from biodyn_ctrl.dynamics.frequency_domain.realisation import EPS, Realisation, single_precision
 
-__all__ = ["ModalInverse", "ModalStart", "dd_matmul", "two_prod"]
+__all__ = ["ModalInverse", "ModalStart", "contraction_gain", "dd_matmul", "two_prod"]
 
 # double-double products (once per system, O(n³)): the eigen-residual to full relative accuracy
 
@@ -82,6 +82,16 @@ def dd_sub(x, y):
 
 
 # the modal inverse
+
+
+def contraction_gain(rho: np.ndarray) -> np.ndarray:
+    """``ρ/(1 − ρ)``, infinite where ``ρ ≥ 1``: what an error bound ``ρ`` of the modal inverse multiplies.
+
+    >>> contraction_gain(np.array([0.0, 0.5, 1.0])).tolist()
+    [0.0, 1.0, inf]
+    """
+    with np.errstate(divide="ignore"):
+        return np.where(rho < 1, rho / (1.0 - rho), np.inf)
 
 
 class ModalInverse:
@@ -397,15 +407,9 @@ class ModalStart:
         real, m = self.real, self.m
         f = nu.size
         phi = self.factors(nu, ws)
+        cert = (self.cert_scale, self.cert32, self.cert_inflate)
+        u, bound = self._sum_and_bound(phi, self.start_res, cert, nu, rho, fl, ws, ("u", "certificate", "bound"))
         nU = real.U.size
-        u = work_array(ws, "u", (nU * m, f), complex)
-        np.matmul(self.start_res, phi.view(float), out=u.view(float))
-        basis = self._basis(fl, ws)
-        product = np.matmul(self.cert32, basis, out=work_array(ws, "certificate", (nU * m, f), np.float32))
-        bound = np.multiply(
-            product, (self.cert_scale * self.cert_inflate)[:, None], out=work_array(ws, "bound", (nU * m, f))
-        )
-        bound += self._normwise(nu, rho, fl)[None, :]
         return u.reshape(nU, m, f), bound.reshape(nU, m, f), phi
 
     def output_start(self, nu: np.ndarray, rho: np.ndarray, fl: np.ndarray, ws=None):
@@ -416,16 +420,30 @@ class ModalStart:
         coefficients (:class:`~biodyn_ctrl.dynamics.frequency_domain.output_start.OutputStart`). It leaves out the rounding of adding ``D0`` (``ε|y|``).
         """
         out = self.outputs
-        f = nu.size
         phi = self.factors(nu, ws)
-        y = np.empty((out.rows, f), complex)
-        np.matmul(out.res, phi.view(float), out=y.view(float))
+        cert = (out.cert_scale, out.cert32, out.cert_inflate)
+        names = ("output", "output_certificate", "output_bound")
+        y, bound = self._sum_and_bound(phi, out.res, cert, nu, rho, fl, ws, names, weight=out.weight)
         y += out.d0[:, None]
-        err = np.matmul(out.cert32, self._basis(fl, ws), out=work_array(ws, "output_bound", (out.rows, f), np.float32))
-        bound = err * (out.cert_scale * out.cert_inflate)[:, None]
-        bound += out.weight[:, None] * self._normwise(nu, rho, fl)[None, :]
-        shape = (out.rows // self.m, self.m, f)
+        shape = (out.rows // self.m, self.m, nu.size)
         return y.reshape(shape), bound.reshape(shape)
+
+    def _sum_and_bound(self, phi, res, cert, nu, rho, fl, ws, names, weight=None):
+        """``res φ`` ``(rows, F)`` and the bound on its error, ``cert·[|f|, |f|², 1] + weight ρ/(1−ρ) ‖M̃‖ ‖R‖``.
+
+        ``cert`` is ``(row scales, cert32, inflation)`` (:func:`~biodyn_ctrl.dynamics.frequency_domain.
+        realisation.single_precision`); ``weight`` per row (each state's is 1: ``None``); ``names``: the work
+        arrays of the values, the single-precision product and the bound.
+        """
+        scale, cert32, inflate = cert
+        rows, f = res.shape[0], nu.size
+        values = work_array(ws, names[0], (rows, f), complex)
+        np.matmul(res, phi.view(float), out=values.view(float))
+        product = np.matmul(cert32, self._basis(fl, ws), out=work_array(ws, names[1], (rows, f), np.float32))
+        bound = np.multiply(product, (scale * inflate)[:, None], out=work_array(ws, names[2], (rows, f)))
+        normwise = self._normwise(nu, rho, fl)
+        bound += normwise[None, :] if weight is None else weight[:, None] * normwise[None, :]
+        return values, bound
 
     def _basis(self, fl: np.ndarray, ws=None) -> np.ndarray:
         """The certificate's basis ``[|f_l|, |f_l|², 1]`` in single precision, ``(2 half + 1, F)``."""
@@ -441,9 +459,7 @@ class ModalStart:
         r_norm = self.r_const + self.r_weight @ fl  # ‖R‖∞ ≤ ‖g0‖ + Σ_t max |c_t| |f_t| (+ the s terms)
         if self.two:
             r_norm += np.abs(nu) * self.r_const_s
-        with np.errstate(divide="ignore"):
-            k = np.where(rho < 1, rho / (1 - rho), np.inf)
-        return k * self.full_inverse_norm(fl) * r_norm
+        return contraction_gain(rho) * self.full_inverse_norm(fl) * r_norm
 
     def _start_gamma(self) -> float:
         """``γ`` of the start's own rounding, on the unfolded residues' terms (``|s f| ≤ 1 + |λ||f|`` for the s ones).
@@ -521,6 +537,5 @@ class ModalStart:
         gamma32 = 3 * (n + self.n_terms + 4) * np.finfo(np.float32).eps
         noise_m = gamma32 * (modal.abs_T @ (k_abs * eta_pair)).max(axis=0)
         noise_m = noise_m[None, :] * inv[0]  # (m, F)
-        with np.errstate(divide="ignore"):
-            k = np.where(rho < 1, rho / (1.0 - rho), np.inf)[None, :]
+        k = contraction_gain(rho)[None, :]
         return u, k * (dz_norm + noise_m) + noise_m, k * rho[None, :] * dz_norm

@@ -135,15 +135,7 @@ class OutputPlan:
         if grouped:
             yf = y.view(float)
             for power, rows_run, index_run, coef in self._groups:  # at most three products per power
-                target, source = yf[rows_run], uf[index_run]
-                if power == 0:
-                    np.multiply(source, coef, out=target)
-                elif power == 1:
-                    cnu = coef * nu
-                    np.multiply(source[..., 1::2], -cnu, out=target[..., 0::2])
-                    np.multiply(source[..., 0::2], cnu, out=target[..., 1::2])
-                else:
-                    np.multiply(source, coef * both, out=target)
+                _real_power(yf[rows_run], uf[index_run], coef, power, nu, both)
             steps = self._affine  # the products are made: the monomial rows' constant parts below
         for slot, index, coef, power, k, d0, d1 in steps:  # a loop over output rows (not frequencies)
             row = y[slot]
@@ -237,14 +229,22 @@ def _monomial(row, u, uf, index, coef, power, s, nu, nu2, both) -> None:
         factor = 1.0 if power == 0 else (s if power == 1 else nu2)
         np.multiply(u[index], coef * factor, out=row)
         return
-    rf, ur = row.view(float), uf[index]
+    _real_power(row.view(float), uf[index], coef, power, nu, both)
+
+
+def _real_power(target, source, coef, power, nu, both) -> None:
+    """``target = coef s^power source`` on real views (re, im interleaved in the last axis), ``s = jν``.
+
+    ``coef`` a number or an array broadcasting over the leading axes; ``both`` is ``−ν²`` repeated for the two parts.
+    """
     if power == 0:
-        np.multiply(ur, coef, out=rf)
+        np.multiply(source, coef, out=target)
     elif power == 1:
-        np.multiply(ur[:, 1::2], -coef * nu, out=rf[:, 0::2])
-        np.multiply(ur[:, 0::2], coef * nu, out=rf[:, 1::2])
+        cnu = coef * nu
+        np.multiply(source[..., 1::2], -cnu, out=target[..., 0::2])
+        np.multiply(source[..., 0::2], cnu, out=target[..., 1::2])
     else:
-        np.multiply(ur, coef * both, out=rf)
+        np.multiply(source, coef * both, out=target)
 
 
 def _is_run(values: np.ndarray) -> bool:

@@ -40,7 +40,7 @@ from biodyn_ctrl.dynamics.frequency_domain.blocks import (
     thread_workspaces,
     work_array,
 )
-from biodyn_ctrl.dynamics.frequency_domain.modal_certificate import ModalInverse, ModalStart
+from biodyn_ctrl.dynamics.frequency_domain.modal_certificate import ModalInverse, ModalStart, contraction_gain
 from biodyn_ctrl.dynamics.frequency_domain.realisation import (
     EPS,
     OutputPlan,
@@ -397,8 +397,7 @@ def _refine(
     psi = b_norm + (l0 + a_nu * l1 + a_nu**2 * l2)[None, :] * np.abs(ut).max(axis=0)
     noise = gamma * m_norm[None, :] * psi  # ≥ ‖M̃ δr‖∞, δr the rounding of the residual
     noise_m = gamma * m_norm[None, :] * r_norm  # ≥ the rounding of applying M̃
-    with np.errstate(divide="ignore"):
-        k = np.where(rho_t < 1, rho_t / (1.0 - rho_t), np.inf)[None, :]
+    k = contraction_gain(rho_t)[None, :]
     beta = k * (dz + 2 * noise + noise_m) + noise_m  # ≥ ‖e_u‖∞ beyond the backward-stable part, (m, F)
     ok2 = accept(ut, beta[None], nu_t, work.s)
     if no_fallback:
