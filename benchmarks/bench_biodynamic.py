@@ -17,10 +17,9 @@ import time
 
 import control
 import numpy as np
-from bench_frequency import (
-    best_time,
-    interleaved_best,
-)  # the shared timing helpers (the script's directory is on sys.path)
+
+# the shared timing helpers (the script's directory is on sys.path)
+from bench_frequency import best_time, interleaved_best
 
 from biodyn_ctrl import apparent_mass, standing_model, transmissibility
 from biodyn_ctrl.dynamics.frequency_domain.responses import statespace_response
