@@ -29,6 +29,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
+from biodyn_ctrl.errors import BiodynError
+
 __all__ = ["EPS", "Realisation", "OutputPlan", "realise", "real_matmul", "abs_max", "single_precision"]
 
 EPS = np.finfo(float).eps
@@ -347,7 +349,16 @@ def realise(A, B0, B1, C, D0, D1, poles) -> Realisation:
     n = A.shape[0]
     magnitude = np.abs(poles)
     magnitude = magnitude[magnitude > 1e-12 * max(magnitude.max(initial=0.0), 1.0)]
-    omega0 = math.sqrt(magnitude.min() * magnitude.max()) if magnitude.size else 1.0
+    # Python floats, so that an overflow is inf without a warning
+    product = float(magnitude.min()) * float(magnitude.max()) if magnitude.size else 1.0
+    if not math.isfinite(product):  # poles beyond ~1e154 rad/s: no scaling (or eigen-decomposition) can serve them
+        raise BiodynError(
+            "model",
+            f"poles up to {magnitude.max():.3g} rad/s",
+            "are beyond what floating point can scale; an element is far too stiff or too strong for the masses "
+            "(model a rigid link as one mass)",
+        )
+    omega0 = math.sqrt(product)
     omega0 = 2.0 ** round(math.log2(omega0))  # a power of two: As = A/ω0 exactly
     As = A / omega0
     if n:
