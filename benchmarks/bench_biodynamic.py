@@ -6,13 +6,16 @@ once. The alternatives, measured in the same run on the same frequencies: the pa
 state-space route (``statespace_response``, relative coordinates, modal form where it is
 accurate) and ``control.frequency_response``. Printed: the best time of each, their ratios,
 and how far the state-space route is from the absolute solve pointwise (relative to each
-value) and normwise (relative to the curve's largest value), on the thesis body from 0.5 Hz
-to 80 Hz and to 1 kHz. Not a test: timings depend on the machine.
+value) and normwise (relative to the curve's largest value), on the standing body from 0.5 Hz
+to 80 Hz and to 1 kHz. Then the named responses' two routes on the same calls (the tree elimination,
+which they take up to ``MAX_FREQUENCIES``, and the modal route), and the issue-19 goal. Not a test:
+timings depend on the machine.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import time
 
 import control
@@ -21,7 +24,8 @@ import numpy as np
 # the shared timing helpers (the script's directory is on sys.path)
 from bench_frequency import best_time, interleaved_best
 
-from biodyn_ctrl import apparent_mass, standing_model, transmissibility
+from biodyn_ctrl import apparent_mass, seated_model, standing_model, transmissibility
+from biodyn_ctrl.dynamics.frequency_domain import biodynamic
 from biodyn_ctrl.dynamics.frequency_domain.responses import statespace_response
 from biodyn_ctrl.dynamics.systems import to_statespace
 
@@ -31,7 +35,7 @@ def main(argv=None) -> None:
     parser.add_argument("--repeat", type=int, default=7, help="calls per method; the best is kept (default 7)")
     args = parser.parse_args(argv)
     body = standing_model()
-    print("transmissibility a/a_base of the thesis body (15 masses); best of", args.repeat, "calls")
+    print("transmissibility a/a_base of the standing body (15 masses); best of", args.repeat, "calls")
     print(
         f"{'band (Hz)':>10} {'points':>6} {'dofs':>4}  {'ours (ms)':>9} {'state space':>11} {'control':>8}"
         f"  {'pointwise diff':>14} {'normwise diff':>13}"
@@ -57,7 +61,50 @@ def main(argv=None) -> None:
                     f"{state / ours:>10.2f}x {ctrl / ours:>7.2f}x  {pointwise:>14.1e} {normwise:>13.1e}"
                 )
     print("ratios: the alternative's time over ours (above 1: ours is faster)")
+    tree_against_modal(args.repeat)
     goal_19(body, args.repeat)
+
+
+@contextlib.contextmanager
+def _tree_up_to(frequencies: int):
+    """The named responses take the tree route up to ``frequencies`` (0: always the modal route)."""
+    kept = biodynamic.MAX_FREQUENCIES
+    biodynamic.MAX_FREQUENCIES = frequencies
+    try:
+        yield
+    finally:
+        biodynamic.MAX_FREQUENCIES = kept
+
+
+def tree_against_modal(repeat: int) -> None:
+    """The tree route against the modal route on the same named-response calls, in interleaved rounds."""
+    print(f"the named responses' routes on the same calls, 0.5-80 Hz, best of {repeat} interleaved rounds")
+    print(
+        f"{'body':>9} {'points':>6} {'response':>17}  {'tree (ms)':>9} {'modal (ms)':>10} {'modal/tree':>10}  {'diff':>8}"
+    )
+    for name, body in (("standing", standing_model()), ("seated", seated_model())):
+        for points in (100, 300, 1000, 2048, 4096, 10000):
+            f = np.geomspace(0.5, 80.0, points)
+            for label, call in (
+                ("apparent mass", lambda f=f, body=body: apparent_mass(body, f).response),
+                ("transmissibility", lambda f=f, body=body: transmissibility(body, f, to=list(body.dofs)).response),
+            ):
+
+                def tree(call=call):
+                    with _tree_up_to(10**9):
+                        return call()
+
+                def modal(call=call):
+                    with _tree_up_to(0):
+                        return call()
+
+                times, results = interleaved_best({"tree": tree, "modal": modal}, repeat)
+                diff = np.max(np.abs(results["tree"] - results["modal"]) / np.abs(results["modal"]))
+                print(
+                    f"{name:>9} {points:>6} {label:>17}  {times['tree'] * 1e3:>9.2f} {times['modal'] * 1e3:>10.2f} "
+                    f"{times['modal'] / times['tree']:>9.2f}x  {diff:>8.1e}"
+                )
+    print(f"  (the default: the tree up to {biodynamic.MAX_FREQUENCIES} frequencies; diff: pointwise, relative)")
 
 
 def goal_19(body, repeat: int) -> None:
@@ -78,13 +125,12 @@ def goal_19(body, repeat: int) -> None:
     for name, (ours, outputs) in cases.items():
         system = to_statespace(body, "base", outputs=outputs)
         runs = {"ours": ours, "control": lambda system=system: control.frequency_response(system, 2 * np.pi * f)}
-        wall, results = interleaved_best(runs, repeat)
+        wall, _ = interleaved_best(runs, repeat)
         cpu, _ = interleaved_best(runs, repeat, clock=time.process_time)
         print(
             f"  {name:<32} {wall['ours'] * 1e3:6.1f} ms wall, {cpu['ours'] * 1e3:6.1f} ms CPU; "
             f"control.frequency_response {wall['control'] * 1e3:6.1f} ms, {cpu['control'] * 1e3:6.1f} ms: "
-            f"{wall['control'] / wall['ours']:5.1f}x wall, {cpu['control'] / cpu['ours']:5.1f}x CPU (goal >= 10); "
-            f"route {results['ours'].method!r}"
+            f"{wall['control'] / wall['ours']:5.1f}x wall, {cpu['control'] / cpu['ours']:5.1f}x CPU (goal >= 10)"
         )
 
 

@@ -13,6 +13,7 @@ Modules::
     output_start  few dense outputs (the apparent mass) made from their own residues, with their bound
     pole_residue  the modal route: poles, refined residues, one matrix product
     biodynamic    apparent mass, transmissibility, impedance, absorbed power (absolute coordinates)
+    tree_route    their route for tree-shaped bodies: elimination from the leaves, with a running error bound
     channels      single channels as transfer functions: zeros, poles, gain, coefficients
     half_power    damping from a sampled response by the half-power bandwidth (eq. 7.1)
 

@@ -27,9 +27,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from biodyn_ctrl.dynamics.frequency_domain.refinement import refined_response
+from biodyn_ctrl.dynamics.frequency_domain.refinement import check_finite, refined_response, refuse_on_poles
 from biodyn_ctrl.dynamics.frequency_domain.responses import POINTWISE_RTOL
 from biodyn_ctrl.dynamics.frequency_domain.result import FrequencyResponse
+from biodyn_ctrl.dynamics.frequency_domain.tree_route import MAX_FREQUENCIES, TreeNetwork
 from biodyn_ctrl.dynamics.systems import checked_signals
 from biodyn_ctrl.errors import BiodynError, did_you_mean
 from biodyn_ctrl.validation import frequencies_hz
@@ -55,7 +56,11 @@ QUANTITY_UNITS = {
 
 
 #: The route of :func:`_base_response`, as :attr:`FrequencyResponse.method` reports it.
-ABSOLUTE_ROUTE = "absolute coordinates (modal, certified or refined; solved where refinement cannot converge)"
+ABSOLUTE_ROUTE = (
+    "absolute coordinates (a tree-shaped body, up to 2048 frequencies: eliminated from the leaves with a running "
+    "error bound; otherwise, and where that bound is too wide: modal, certified or refined; solved where "
+    "refinement cannot converge)"
+)
 
 
 def base_drive(model) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
@@ -119,7 +124,19 @@ def _base_response(model, freqs_hz, outputs: list[str]) -> FrequencyResponse:
     rows = np.array([model.masses if name == "F_base" else np.eye(n)[model.index(name[2:])] for name in outputs])
     rows = np.hstack([rows, np.zeros((len(outputs), n))])
     offset = np.array([getattr(model, "base_mass", 0.0) if name == "F_base" else 0.0 for name in outputs])
-    y, _ = refined_response(A, B0, B1, rows, offset[:, None], None, 2 * np.pi * freqs, rtol=POINTWISE_RTOL)
+    omega = 2 * np.pi * freqs
+    tree = TreeNetwork.of(model) if freqs.size <= MAX_FREQUENCIES else None
+    if tree is None:
+        y, _ = refined_response(A, B0, B1, rows, offset[:, None], None, omega, rtol=POINTWISE_RTOL)
+    else:  # the same refusals as the modal route, then the tree; the modal route where its bound is too wide
+        check_finite(A=A, B=B0, B1=B1)
+        refuse_on_poles(A, omega)
+        y, ok = tree.respond(omega, rows[:, :n], offset, POINTWISE_RTOL / 4)
+        if not ok.all():
+            rest = np.flatnonzero(~ok)
+            y[:, :, rest], _ = refined_response(
+                A, B0, B1, rows, offset[:, None], None, omega[rest], rtol=POINTWISE_RTOL
+            )
     response = np.transpose(y, (2, 0, 1))
     return FrequencyResponse(freqs, response, tuple(signals["outputs"]), ("a_base",), None, ABSOLUTE_ROUTE)
 
