@@ -51,7 +51,7 @@ TREE_BLOCK = 2048
 #: Frequencies up to which the named responses take this route. It makes ~100 passes over ``(n, F)`` arrays,
 #: bound by memory traffic, while the modal route's matrix products are not, but it has no eigen-decomposition
 #: or certificate to set up: measured (``bench_biodynamic.py``, standing and seated bodies, interleaved) it is
-#: 1.7-2.1× faster at 100-300 frequencies and 1.4-1.7× at 1000, and the modal route overtakes it at about
+#: 1.5-2.4× faster at 100-300 frequencies and 1.3-1.8× at 1000, and the modal route overtakes it at about
 #: 3000 frequencies for the apparent mass (0.9× at 4096) and 8000 for every segment's transmissibility.
 MAX_FREQUENCIES = 2048
 
