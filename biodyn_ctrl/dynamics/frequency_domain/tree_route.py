@@ -66,7 +66,10 @@ class TreeNetwork:
     ``k_ground``, ``c_ground`` the elements to the platform and ``mass`` (kg), each per position.
     The tree's diagonal is ``k_g + Σ_j k_ij`` (the elements'); ``k_slack``, ``c_slack`` are its exact
     distance from the model's ``K_ii``, ``C_ii`` (assembled in rounded sums), added to ``D_i``'s error so that
-    the bound holds for the model's own matrices.
+    the bound holds for the model's own matrices. Made once here for every block: ``position[i]``, the
+    position of the model's dof ``i``; ``terms``, the terms of each ``D_j`` (``k_g − ω²m``, ``jω c_g``, one
+    per child; ``B_j`` has one fewer), ``(n, 1)``; ``gathers``, per level but the roots', the parents'
+    positions and the 0/1 matrix that adds the level's rows into them.
     """
 
     dofs: np.ndarray
@@ -79,6 +82,9 @@ class TreeNetwork:
     mass: np.ndarray
     k_slack: np.ndarray
     c_slack: np.ndarray
+    position: np.ndarray
+    terms: np.ndarray
+    gathers: tuple
 
     @classmethod
     def of(cls, model) -> TreeNetwork | None:
@@ -125,8 +131,22 @@ class TreeNetwork:
         k_up, c_up = np.zeros(n), np.zeros(n)
         k_up[child] = -K[dofs[child], parent[dofs][child]]
         c_up[child] = -C[dofs[child], parent[dofs][child]]
+        terms = (3 + np.bincount(up[child], minlength=n))[:, None]
+        gathers = tuple(_gather(up[lo:hi]) for lo, hi in levels[:-1])  # the last level: the roots
         return cls(
-            dofs, levels, up, k_up, c_up, k_ground[dofs], c_ground[dofs], mass[dofs], slack[0][dofs], slack[1][dofs]
+            dofs,
+            levels,
+            up,
+            k_up,
+            c_up,
+            k_ground[dofs],
+            c_ground[dofs],
+            mass[dofs],
+            slack[0][dofs],
+            slack[1][dofs],
+            position,
+            terms,
+            gathers,
         )
 
     def solve(self, omega: np.ndarray, ws=None) -> tuple[np.ndarray, np.ndarray]:
@@ -144,9 +164,8 @@ class TreeNetwork:
         ([[1.0, 10.049876]], True)
         """
         omega = np.asarray(omega, float)
-        x, e = self._solve(omega, ws)
-        order = np.argsort(self.dofs)
-        return x[order], e[order]
+        x, e, _ = self._solve(omega, ws)
+        return x[self.position], e[self.position]
 
     def _solve(self, omega, ws=None):
         with np.errstate(all="ignore"):  # an undamped pole or an overflow leaves NaN or inf: its bound fails
@@ -161,8 +180,6 @@ class TreeNetwork:
         only the dofs a row weighs enter it.
         """
         omega = np.asarray(omega, float)
-        position = np.empty(self.dofs.size, int)
-        position[self.dofs] = np.arange(self.dofs.size)
         rows, offset = np.asarray(rows, float), np.asarray(offset, float)
         y = np.empty((rows.shape[0], 1, omega.size), complex)
         ok = np.ones(omega.size, bool)
@@ -171,19 +188,20 @@ class TreeNetwork:
             ws = workspace()
             for lo in range(0, omega.size, TREE_BLOCK):
                 hi = min(lo + TREE_BLOCK, omega.size)
-                x, e = self._solve(omega[lo:hi], ws)
+                x, e, abs_x = self._solve(omega[lo:hi], ws)
                 for p, (row, cols) in enumerate(zip(rows, picks, strict=True)):  # a few outputs
-                    at = position[cols]
+                    at = self.position[cols]
                     if cols.size == 1 and row[cols[0]] == 1.0 and offset[p] == 0.0:  # a dof itself: exact
                         y[p, 0, lo:hi] = x[at[0]]
-                        bound = e[at[0]]
+                        bound, size = e[at[0]], abs_x[at[0]]
                     else:
                         a = row[cols]
                         y[p, 0, lo:hi] = a @ x[at] + offset[p]
                         bound = np.abs(a) @ e[at]
-                        bound += (cols.size + 2) * EPS * (np.abs(a) @ np.abs(x[at]) + abs(offset[p]))
+                        bound += (cols.size + 2) * EPS * (np.abs(a) @ abs_x[at] + abs(offset[p]))
                         bound *= SAFETY
-                    ok[lo:hi] &= bound <= tau * np.abs(y[p, 0, lo:hi])  # NaN and inf fail
+                        size = np.abs(y[p, 0, lo:hi])
+                    ok[lo:hi] &= bound <= tau * size  # NaN and inf fail
         return y, ok
 
 
@@ -213,6 +231,14 @@ def _forest(joined: np.ndarray, grounded: np.ndarray):
     return np.array(parent), np.array(depth)
 
 
+def _gather(up: np.ndarray):
+    """``(parents, matrix)``: the slice of a level's parents' positions and the 0/1 matrix adding its rows into them."""
+    low = int(up.min())
+    matrix = np.zeros((int(up.max()) + 1 - low, up.size))
+    matrix[up - low, np.arange(up.size)] = 1.0
+    return slice(low, low + matrix.shape[0]), matrix
+
+
 class _Elimination:
     """One block of frequencies: the forward elimination, level by level from the deepest, then the
     back-substitution from the roots. Arrays are ``(n, F)`` by position (:class:`TreeNetwork`)."""
@@ -221,45 +247,48 @@ class _Elimination:
         self.tree, self.omega, self.ws = tree, omega, ws
         n, f = tree.mass.size, omega.size
         shape = (n, f)
-        self.real = lambda name: work_array(ws, "tree_" + name, shape)
-        self.cplx = lambda name: work_array(ws, "tree_" + name, shape, complex)
+
+        def real(name):
+            return work_array(ws, "tree_" + name, shape)
+
+        def cplx(name):
+            return work_array(ws, "tree_" + name, shape, complex)
+
         om = omega[None, :]
-        w2m = np.multiply(tree.mass[:, None], (omega * omega)[None, :], out=self.real("w2m"))  # two roundings
+        w2m = np.multiply(tree.mass[:, None], (omega * omega)[None, :], out=real("w2m"))  # two roundings
         kg = tree.k_ground[:, None]
-        cg_om = np.multiply(tree.c_ground[:, None], om, out=self.real("cg_om"))  # one rounding
-        abs_cg_om = np.abs(cg_om, out=self.real("abs_cg_om"))
+        cg_om = np.multiply(tree.c_ground[:, None], om, out=real("cg_om"))  # one rounding
+        abs_cg_om = np.abs(cg_om, out=real("abs_cg_om"))
         # D_i starts as g_i − ω² m_i, B_i as g_i: with their errors and their sums of |terms|
-        self.D, self.B = self.cplx("D"), self.cplx("B")
+        self.D, self.B = cplx("D"), cplx("B")
         np.subtract(kg, w2m, out=self.D.real)
         self.D.imag[...] = cg_om
         self.B.real[...] = kg
         self.B.imag[...] = cg_om
-        self.sum_B = np.add(np.abs(kg), abs_cg_om, out=self.real("sum_B"))
-        self.sum_D = np.add(self.sum_B, w2m, out=self.real("sum_D"))
-        self.e_B = np.multiply(abs_cg_om, EPS, out=self.real("e_B"))
-        self.e_D = np.multiply(w2m, 2.01 * EPS, out=self.real("e_D"))
+        self.sum_B = np.add(np.abs(kg), abs_cg_om, out=real("sum_B"))
+        self.sum_D = np.add(self.sum_B, w2m, out=real("sum_D"))
+        self.e_B = np.multiply(abs_cg_om, EPS, out=real("e_B"))
+        self.e_D = np.multiply(w2m, 2.01 * EPS, out=real("e_D"))
         self.e_D += self.e_B
         if np.any(tree.k_slack) or np.any(tree.c_slack):  # the model's K_ii, C_ii against the elements' sums
             self.e_D += tree.k_slack[:, None] + tree.c_slack[:, None] * om
         # the elements to the parents: z = k + jωc (one rounding, e_z), |z| ≤ |k| + ω|c|
-        c_om = np.multiply(tree.c_up[:, None], om, out=self.real("c_om"))
-        self.z = self.cplx("z")
+        c_om = np.multiply(tree.c_up[:, None], om, out=real("c_om"))
+        self.z = cplx("z")
         self.z.real[...] = tree.k_up[:, None]
         self.z.imag[...] = c_om
-        self.e_z = np.abs(c_om, out=self.real("e_z"))
-        self.z_abs = np.add(self.e_z, np.abs(tree.k_up)[:, None], out=self.real("z_abs"))
+        self.e_z = np.abs(c_om, out=real("e_z"))
+        self.z_abs = np.add(self.e_z, np.abs(tree.k_up)[:, None], out=real("z_abs"))
         self.e_z *= EPS
-        self.w, self.t = self.cplx("w"), self.cplx("t")
-        self.abs_w, self.abs_t, self.abs_B = self.real("abs_w"), self.real("abs_t"), self.real("abs_B")
-        self.e_w, self.e_t = self.real("e_w"), self.real("e_t")
+        self.w, self.t = cplx("w"), cplx("t")
+        self.abs_w, self.abs_t, self.abs_B = real("abs_w"), real("abs_t"), real("abs_B")
+        self.e_w, self.e_t = real("e_w"), real("e_t")
         self.worst = np.zeros(f)  # the largest r_d per frequency
 
     def run(self):
         tree = self.tree
-        children = np.bincount(tree.up[tree.up >= 0], minlength=tree.up.size)
-        self.terms = (3 + children)[:, None]  # of D_i: k_g − ω²m, jω c_g, one per child (of B_i: one fewer)
-        for lo, hi in tree.levels:
-            self._eliminate(lo, hi)
+        for level, (lo, hi) in enumerate(tree.levels):
+            self._eliminate(lo, hi, tree.gathers[level] if level < len(tree.gathers) else None)
         return self._substitute()
 
     def _reciprocal(self, r: slice, d: np.ndarray, e_d: np.ndarray) -> np.ndarray:
@@ -283,17 +312,17 @@ class _Elimination:
         np.multiply(r_d, abs_w, out=self.e_w[r])
         return widen
 
-    def _eliminate(self, lo: int, hi: int) -> None:
+    def _eliminate(self, lo: int, hi: int, gather) -> None:
+        """The level ``lo:hi``; ``gather``: its parents and 0/1 matrix (:attr:`TreeNetwork.gathers`), ``None`` for the roots."""
         tree, r = self.tree, slice(lo, hi)
         D, B = self.D[r], self.B[r]
         abs_D = np.abs(D)
         e_D = self.e_D[r]
-        e_D += (self.terms[r] + 1) * EPS * self.sum_D[r]  # the rounding of its sum
+        e_D += (tree.terms[r] + 1) * EPS * self.sum_D[r]  # the rounding of its sum
         abs_B = np.abs(B, out=self.abs_B[r])
         e_B = self.e_B[r]
-        e_B += self.terms[r] * EPS * self.sum_B[r]
-        up = tree.up[lo:hi]
-        if up[0] < 0:  # the roots (depth 0): x = B / D
+        e_B += tree.terms[r] * EPS * self.sum_B[r]
+        if gather is None:  # the roots (depth 0): x = B / D
             self._reciprocal(r, D, e_D.copy())
             return
         z_abs, e_z = self.z_abs[r], self.e_z[r]
@@ -326,15 +355,11 @@ class _Elimination:
         e_p += abs_t * e_B
         e_p += 3 * EPS * p_abs
         # into the parents (the next level up) through its 0/1 matrix: sums, counted in their terms
-        plo = up.min()
-        phi = up.max() + 1
-        gather = np.zeros((phi - plo, hi - lo))
-        gather[up - plo, np.arange(hi - lo)] = 1.0
-        parents = slice(plo, phi)
-        self.D[parents].view(float)[...] += gather @ (D * t).view(float)
-        self.B[parents].view(float)[...] += gather @ (t * B).view(float)
+        parents, matrix = gather
+        self.D[parents].view(float)[...] += matrix @ (D * t).view(float)
+        self.B[parents].view(float)[...] += matrix @ (t * B).view(float)
         for target, value in ((self.e_D, e_s), (self.sum_D, abs_s), (self.e_B, e_p), (self.sum_B, p_abs)):
-            target[parents] += gather @ value
+            target[parents] += matrix @ value
 
     def _substitute(self):
         tree, ws = self.tree, self.ws
@@ -364,4 +389,4 @@ class _Elimination:
         e_x *= SAFETY
         failed = ~(self.worst < 0.5)[None, :] | ~(abs_x >= TINY) | ~(e_x <= abs_x)  # NaN fails
         e_x[failed] = np.inf
-        return x, e_x
+        return x, e_x, abs_x
